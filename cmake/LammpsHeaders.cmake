@@ -1,0 +1,126 @@
+# LAMMPS for the styles: the library (Debian's liblammps-dev, target LAMMPS::lammps)
+# and the full source headers of exactly that version.  liblammps-dev ships only the
+# core headers; fix_neigh_history.h, neigh_request.h, the GRANULAR headers and more
+# come from Debian's source package of the same version, fetched here into the build
+# tree (never into the source tree).  See ../shared/docs/stack.md.
+#
+# Result: interface targets `lammps_headers` (headers, ASPHALT_LAMMPS_VERSION) and
+# `lammps_full` (headers + library).
+#
+# -DLAMMPS_SOURCE_DIR=/path/to/lammps   use that tree's src/ instead of the Debian one
+#                                       (a site's newer LAMMPS, for the plugin).
+
+set(ASPHALT_DEM_DEBIAN_LAMMPS 20210929)
+set(LAMMPS_SOURCE_DIR "" CACHE PATH
+    "LAMMPS source tree matching the LAMMPS you link (empty: fetch Debian's source package)")
+
+# "29 Sep 2021" -> 20210929
+function(lammps_version_number version_h out)
+  file(STRINGS "${version_h}" line REGEX "^#define LAMMPS_VERSION ")
+  string(REGEX MATCH "\"([0-9]+) ([A-Za-z]+) ([0-9]+)\"" _ "${line}")
+  set(months Jan Feb Mar Apr May Jun Jul Aug Sep Oct Nov Dec)
+  list(FIND months "${CMAKE_MATCH_2}" m)
+  if(m LESS 0)
+    message(FATAL_ERROR "Cannot read the LAMMPS version from ${version_h} (line: ${line})")
+  endif()
+  math(EXPR m "${m} + 1")
+  if(m LESS 10)
+    set(m "0${m}")
+  endif()
+  set(d "${CMAKE_MATCH_1}")
+  if(d LESS 10)
+    set(d "0${d}")
+  endif()
+  set(${out} "${CMAKE_MATCH_3}${m}${d}" PARENT_SCOPE)
+endfunction()
+
+find_package(LAMMPS CONFIG QUIET)
+if(NOT LAMMPS_FOUND)
+  message(FATAL_ERROR
+    "LAMMPS (CMake package LAMMPS::lammps) not found.\n"
+    "On Debian 12: apt-get install lammps liblammps-dev openmpi-bin libopenmpi-dev "
+    "(tools/setup.sh installs everything the build needs).\n"
+    "Elsewhere: -DCMAKE_PREFIX_PATH=<LAMMPS install prefix> -DLAMMPS_SOURCE_DIR=<its source tree>.")
+endif()
+
+if(LAMMPS_SOURCE_DIR)
+  set(_lmp_src "${LAMMPS_SOURCE_DIR}/src")
+  if(NOT EXISTS "${_lmp_src}/version.h")
+    message(FATAL_ERROR "LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR} has no src/version.h")
+  endif()
+else()
+  if(NOT LAMMPS_VERSION VERSION_EQUAL ASPHALT_DEM_DEBIAN_LAMMPS)
+    message(FATAL_ERROR
+      "Found LAMMPS ${LAMMPS_VERSION} at ${LAMMPS_DIR}; without LAMMPS_SOURCE_DIR this build "
+      "expects Debian 12's LAMMPS ${ASPHALT_DEM_DEBIAN_LAMMPS} (apt-get install liblammps-dev), "
+      "whose source headers it fetches from Debian.  For another LAMMPS, give its source tree "
+      "with -DLAMMPS_SOURCE_DIR=<path>.")
+  endif()
+  execute_process(COMMAND dpkg-query -W "-f=\${source:Version}" liblammps-dev
+                  OUTPUT_VARIABLE _deb_version RESULT_VARIABLE _rc
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(NOT _rc EQUAL 0 OR NOT _deb_version)
+    message(FATAL_ERROR "liblammps-dev is not installed as a Debian package "
+                        "(dpkg-query failed): apt-get install liblammps-dev, or give -DLAMMPS_SOURCE_DIR")
+  endif()
+  set(_dest "${CMAKE_BINARY_DIR}/_deps/lammps-${_deb_version}")
+  set(_lmp_src "${_dest}/src")
+  if(NOT EXISTS "${_lmp_src}/fix_neigh_history.h" OR NOT EXISTS "${_lmp_src}/GRANULAR/pair_granular.h")
+    # upstream version: without epoch and Debian revision
+    string(REGEX REPLACE "^[0-9]+:" "" _upstream "${_deb_version}")
+    string(REGEX REPLACE "-[^-]*$" "" _upstream "${_upstream}")
+    # keep the 80 MB tarball out of the build tree, so a fresh build does not fetch it again
+    if(DEFINED ENV{XDG_CACHE_HOME})
+      set(_cache "$ENV{XDG_CACHE_HOME}/asphalt-dem")
+    else()
+      set(_cache "$ENV{HOME}/.cache/asphalt-dem")
+    endif()
+    file(MAKE_DIRECTORY "${_cache}")
+    file(GLOB _tarball "${_cache}/lammps_${_upstream}.orig.tar.*")
+    if(NOT _tarball)
+      message(STATUS "Fetching Debian's source package lammps=${_deb_version} into ${_cache}")
+      execute_process(COMMAND apt-get source --download-only "lammps=${_deb_version}"
+                      WORKING_DIRECTORY "${_cache}" RESULT_VARIABLE _rc
+                      OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
+      file(GLOB _tarball "${_cache}/lammps_${_upstream}.orig.tar.*")
+      if(NOT _rc EQUAL 0 OR NOT _tarball)
+        message(FATAL_ERROR
+          "Could not fetch Debian's source package lammps=${_deb_version} (needed for the full "
+          "LAMMPS headers):\n${_err}\n"
+          "Enable Debian's source archive (an apt source with 'Types: deb-src', as tools/setup.sh "
+          "writes to /etc/apt/sources.list.d/asphalt-dem-src.sources), run apt-get update, and "
+          "configure again.")
+      endif()
+    endif()
+    list(GET _tarball 0 _tarball)
+    message(STATUS "Unpacking the LAMMPS headers from ${_tarball}")
+    file(REMOVE_RECURSE "${_dest}.tmp")
+    file(MAKE_DIRECTORY "${_dest}.tmp")
+    execute_process(COMMAND tar -xf "${_tarball}" -C "${_dest}.tmp" --strip-components=1
+                            --wildcards "*/src/*.h"  # also matches the package folders
+                    RESULT_VARIABLE _rc ERROR_VARIABLE _err)
+    if(NOT _rc EQUAL 0 OR NOT EXISTS "${_dest}.tmp/src/fix_neigh_history.h")
+      message(FATAL_ERROR "Unpacking ${_tarball} failed: ${_err}")
+    endif()
+    file(REMOVE_RECURSE "${_dest}")
+    file(RENAME "${_dest}.tmp" "${_dest}")
+  endif()
+endif()
+
+lammps_version_number("${_lmp_src}/version.h" ASPHALT_LAMMPS_VERSION)
+if(NOT LAMMPS_SOURCE_DIR AND NOT ASPHALT_LAMMPS_VERSION STREQUAL LAMMPS_VERSION)
+  message(FATAL_ERROR "The fetched LAMMPS headers are version ${ASPHALT_LAMMPS_VERSION}, "
+                      "the library is ${LAMMPS_VERSION}: remove ${_dest} and configure again.")
+endif()
+message(STATUS "LAMMPS ${LAMMPS_VERSION} (${LAMMPS_DIR}), headers: ${_lmp_src}")
+
+find_package(MPI REQUIRED COMPONENTS CXX)
+# Headers only: for the plugin, which takes LAMMPS's symbols from the host program.
+add_library(lammps_headers INTERFACE)
+target_include_directories(lammps_headers SYSTEM INTERFACE "${_lmp_src}" "${_lmp_src}/GRANULAR")
+get_target_property(_defs LAMMPS::lammps INTERFACE_COMPILE_DEFINITIONS)
+target_compile_definitions(lammps_headers INTERFACE ${_defs} ASPHALT_LAMMPS_VERSION=${ASPHALT_LAMMPS_VERSION})
+target_include_directories(lammps_headers SYSTEM INTERFACE ${MPI_CXX_INCLUDE_DIRS})
+# Headers and library: for our lmp and the test programs.
+add_library(lammps_full INTERFACE)
+target_link_libraries(lammps_full INTERFACE lammps_headers LAMMPS::lammps MPI::MPI_CXX)

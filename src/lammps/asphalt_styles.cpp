@@ -1,0 +1,71 @@
+/* asphalt-dem: the one list of this project's LAMMPS styles. */
+
+#include "asphalt_styles.h"
+
+#include "error.h"
+#include "force.h"
+#include "lammps.h"
+#include "modify.h"
+#include "version.h"
+
+#include "fix_damping_cundall.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+template <class T> Fix *fix_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
+
+lammpsplugin_t fix_entry(const char *name, const char *info, Modify::FixCreator creator)
+{
+  lammpsplugin_t p{};
+  p.version = LAMMPS_VERSION;
+  p.style = "fix";
+  p.name = name;
+  p.info = info;
+  p.author = "asphalt-dem developers";
+  // the plugin ABI stores creators type-erased; register_style() casts back
+  p.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(creator);
+  p.handle = nullptr;
+  return p;
+}
+
+}    // namespace
+
+const std::vector<lammpsplugin_t> &asphalt_dem::styles()
+{
+  static const std::vector<lammpsplugin_t> list = {
+      fix_entry("damping/cundall", "local non-viscous (Cundall) damping, seed Eqs. 1-2",
+                &fix_creator<FixDampingCundall>),
+  };
+  return list;
+}
+
+void asphalt_dem::register_style(lammpsplugin_t *p, void *ptr)
+{
+  auto lmp = static_cast<LAMMPS *>(ptr);
+  if (strcmp(p->style, "fix") == 0) {
+    (*lmp->modify->fix_map)[p->name] = reinterpret_cast<Modify::FixCreator>(p->creator.v2);
+  } else if (strcmp(p->style, "compute") == 0) {
+    (*lmp->modify->compute_map)[p->name] =
+        reinterpret_cast<Modify::ComputeCreator>(p->creator.v2);
+  } else if (strcmp(p->style, "pair") == 0) {
+    (*lmp->force->pair_map)[p->name] = reinterpret_cast<Force::PairCreator>(p->creator.v1);
+  } else {
+    lmp->error->all(FLERR, "asphalt-dem: cannot register a style of kind '{}' ({})", p->style,
+                    p->name);
+  }
+}
+
+void asphalt_dem::register_styles(LAMMPS *lmp)
+{
+  for (const auto &s : styles()) {
+    lammpsplugin_t copy = s;
+    register_style(&copy, lmp);
+  }
+}

@@ -1,0 +1,182 @@
+/* asphalt-dem: fix damping/cundall.  See fix_damping_cundall.h and
+   docs/commands/fix_damping_cundall.md. */
+
+#include "fix_damping_cundall.h"
+
+#include "atom.h"
+#include "error.h"
+#include "input.h"
+#include "memory.h"
+#include "respa.h"
+#include "update.h"
+#include "utils.h"
+#include "variable.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+
+// Seed Eq. 1-2 per component: F_k <- F_k - gamma |F_k| sign(v_k).  Written as a factor on
+// F_k: the damping opposes the velocity, so it shrinks F_k while F_k accelerates the
+// particle (F_k v_k > 0) and grows it while F_k brakes it (F_k v_k < 0); no damping at
+// rest or without force (sign(0) = 0, as in PFC).
+inline double damped(double f, double v, double gamma)
+{
+  const double p = f * v;
+  if (p > 0.0) return f * (1.0 - gamma);
+  if (p < 0.0) return f * (1.0 + gamma);
+  return f;
+}
+
+}    // namespace
+
+FixDampingCundall::FixDampingCundall(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), scale_ivar(-1), nmax(0), atom_scale(nullptr), ilevel_respa(0)
+{
+  if (narg < 5)
+    error->all(FLERR,
+               "Illegal fix damping/cundall command: expected "
+               "'fix ID group damping/cundall gamma_l gamma_a [scale type ratio | scale v_name]'");
+
+  gamma_lin = utils::numeric(FLERR, arg[3], false, lmp);
+  gamma_ang = utils::numeric(FLERR, arg[4], false, lmp);
+  if (gamma_lin < 0.0 || gamma_lin > 1.0)
+    error->all(FLERR, "Fix damping/cundall gamma_l = {} must be in [0,1] (the seed uses 0.05)",
+               gamma_lin);
+  if (gamma_ang < 0.0 || gamma_ang > 1.0)
+    error->all(FLERR, "Fix damping/cundall gamma_a = {} must be in [0,1] (the seed uses 0.05)",
+               gamma_ang);
+
+  type_scale.assign(atom->ntypes + 1, 1.0);
+
+  int iarg = 5;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "scale") != 0)
+      error->all(FLERR, "Illegal fix damping/cundall keyword '{}': the only keyword is 'scale'",
+                 arg[iarg]);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Fix damping/cundall 'scale' needs 'type ratio' or 'v_name'");
+    if (utils::strmatch(arg[iarg + 1], "^v_")) {
+      scale_var = arg[iarg + 1] + 2;
+      iarg += 2;
+    } else {
+      if (iarg + 2 >= narg)
+        error->all(FLERR, "Fix damping/cundall 'scale' needs 'type ratio' or 'v_name'");
+      const int itype = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      const double ratio = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (itype < 1 || itype > atom->ntypes)
+        error->all(FLERR, "Fix damping/cundall 'scale': atom type {} is not in 1..{}", itype,
+                   atom->ntypes);
+      if (ratio < 0.0)
+        error->all(FLERR, "Fix damping/cundall 'scale': ratio {} must be >= 0", ratio);
+      type_scale[itype] = ratio;
+      iarg += 3;
+    }
+  }
+
+  // gamma_a acts on torque and needs the angular velocity (atom_style sphere)
+  if (gamma_ang > 0.0 && (!atom->torque_flag || !atom->omega_flag))
+    error->all(FLERR,
+               "Fix damping/cundall with gamma_a = {} > 0 needs per-atom torque and omega: use "
+               "atom_style sphere (or set gamma_a to 0)",
+               gamma_ang);
+
+  respa_level_support = 1;
+}
+
+FixDampingCundall::~FixDampingCundall()
+{
+  memory->destroy(atom_scale);
+}
+
+int FixDampingCundall::setmask()
+{
+  return POST_FORCE | POST_FORCE_RESPA | MIN_POST_FORCE;
+}
+
+void FixDampingCundall::init()
+{
+  if (!scale_var.empty()) {
+    scale_ivar = input->variable->find(scale_var.c_str());
+    if (scale_ivar < 0)
+      error->all(FLERR, "Variable {} for fix damping/cundall 'scale' does not exist", scale_var);
+    if (!input->variable->atomstyle(scale_ivar))
+      error->all(FLERR, "Variable {} for fix damping/cundall 'scale' must be atom-style",
+                 scale_var);
+  }
+  if (utils::strmatch(update->integrate_style, "^respa")) {
+    ilevel_respa = (dynamic_cast<Respa *>(update->integrate))->nlevels - 1;
+    if (respa_level >= 0) ilevel_respa = MIN(respa_level, ilevel_respa);
+  }
+}
+
+void FixDampingCundall::setup(int vflag)
+{
+  if (utils::strmatch(update->integrate_style, "^verlet"))
+    post_force(vflag);
+  else {
+    auto respa = dynamic_cast<Respa *>(update->integrate);
+    respa->copy_flevel_f(ilevel_respa);
+    post_force_respa(vflag, ilevel_respa, 0);
+    respa->copy_f_flevel(ilevel_respa);
+  }
+}
+
+void FixDampingCundall::min_setup(int vflag)
+{
+  post_force(vflag);
+}
+
+void FixDampingCundall::post_force(int /*vflag*/)
+{
+  const int nlocal = atom->nlocal;
+  const int *const mask = atom->mask;
+  const int *const type = atom->type;
+
+  if (scale_ivar >= 0) {
+    if (atom->nmax > nmax) {
+      memory->destroy(atom_scale);
+      nmax = atom->nmax;
+      memory->create(atom_scale, nmax, "damping/cundall:atom_scale");
+    }
+    input->variable->compute_atom(scale_ivar, igroup, atom_scale, 1, 0);
+  }
+
+  double **f = atom->f;
+  double **v = atom->v;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double s = (scale_ivar >= 0) ? atom_scale[i] : type_scale[type[i]];
+    const double g = MIN(gamma_lin * s, 1.0);    // a scale may not reverse the force
+    for (int k = 0; k < 3; k++) f[i][k] = damped(f[i][k], v[i][k], g);
+  }
+
+  if (gamma_ang > 0.0) {
+    double **t = atom->torque;
+    double **w = atom->omega;
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & groupbit)) continue;
+      const double s = (scale_ivar >= 0) ? atom_scale[i] : type_scale[type[i]];
+      const double g = MIN(gamma_ang * s, 1.0);
+      for (int k = 0; k < 3; k++) t[i][k] = damped(t[i][k], w[i][k], g);
+    }
+  }
+}
+
+void FixDampingCundall::post_force_respa(int vflag, int ilevel, int /*iloop*/)
+{
+  if (ilevel == ilevel_respa) post_force(vflag);
+}
+
+void FixDampingCundall::min_post_force(int vflag)
+{
+  post_force(vflag);
+}
+
+double FixDampingCundall::memory_usage()
+{
+  return (double) nmax * sizeof(double);
+}

@@ -1,0 +1,56 @@
+# Tests of the LAMMPS styles: decks run by our lmp (serial and mpirun -np 2) with
+# Python checks of the numbers, library-level GoogleTest tests, and error messages.
+
+if(NOT Python3_Interpreter_FOUND)
+  message(FATAL_ERROR "python3 is needed for the deck tests: apt-get install python3")
+endif()
+set(CHECK_ARGS --lmp $<TARGET_FILE:lmp> --mpiexec ${MPIEXEC_EXECUTABLE})
+
+# check script, case, [LABELS ...]
+function(deck_check name script case)
+  add_test(NAME ${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${case} ${CHECK_ARGS})
+  set(labels deck ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+endfunction()
+
+# deck, expected message (regex), lmp -var arguments...
+function(deck_error name deck regex)
+  add_test(NAME ${name}
+           COMMAND lmp -in ${deck} -log none -nocite ${ARGN}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/decks)
+  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" LABELS "error")
+endfunction()
+
+# --- fix damping/cundall ---------------------------------------------------------
+deck_check(damping.constant_force check_damping.py constant_force)
+deck_check(damping.atom_variable_scale check_damping.py atom_variable_scale)
+deck_check(damping.spring check_damping.py spring)
+deck_check(damping.mpi check_damping.py mpi mpi)
+
+deck_error(damping.error.gamma_l in.damping_error "ERROR: Fix damping/cundall gamma_l = 1.5 must be in \\[0,1\\]" -var case 1)
+deck_error(damping.error.gamma_a in.damping_error "ERROR: Fix damping/cundall gamma_a = -0.1 must be in \\[0,1\\]" -var case 2)
+deck_error(damping.error.nargs in.damping_error "ERROR: Illegal fix damping/cundall command: expected" -var case 3)
+deck_error(damping.error.type in.damping_error "ERROR: Fix damping/cundall 'scale': atom type 3 is not in 1..2" -var case 4)
+deck_error(damping.error.keyword in.damping_error "ERROR: Illegal fix damping/cundall keyword 'viscosity'" -var case 5)
+deck_error(damping.error.ratio in.damping_error "ERROR: Fix damping/cundall 'scale': ratio -2 must be >= 0" -var case 6)
+deck_error(damping.error.scale_args in.damping_error "ERROR: Fix damping/cundall 'scale' needs 'type ratio' or 'v_name'" -var case 7)
+deck_error(damping.error.no_torque in.damping_error_atomic "ERROR: Fix damping/cundall with gamma_a = 0.05 > 0 needs per-atom torque and omega")
+
+add_executable(test_fix_damping test_fix_damping.cpp)
+target_link_libraries(test_fix_damping PRIVATE asphalt_styles lammps_full GTest::gtest)
+gtest_discover_tests(test_fix_damping PROPERTIES LABELS "lammps")
+
+# --- build products --------------------------------------------------------------
+add_test(NAME lmp.help_lists_styles COMMAND lmp -h)
+set_tests_properties(lmp.help_lists_styles PROPERTIES
+  PASS_REGULAR_EXPRESSION "fix style: damping/cundall")
+
+# the plugin .so, loaded into a LAMMPS that links none of our code, runs the decks
+add_executable(plugin_host plugin_host.cpp)
+target_link_libraries(plugin_host PRIVATE lammps_full ${CMAKE_DL_LIBS})
+add_test(NAME plugin.damping_constant_force
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_damping.py constant_force
+                 --lmp "$<TARGET_FILE:plugin_host> $<TARGET_FILE:asphaltdemplugin>"
+                 --mpiexec ${MPIEXEC_EXECUTABLE})
+set_tests_properties(plugin.damping_constant_force PROPERTIES LABELS "deck;plugin")

@@ -1,0 +1,120 @@
+"""Deck tests of fix damping/cundall (seed Eqs. 1-2) against closed forms."""
+
+import math
+import sys
+
+import lmptest
+
+F = (1.0e-3, -2.0e-3)   # in.damping_force: fix addforce
+DT = 1.0e-4
+
+
+def v_exact(t, m, f, gamma):
+    # Velocity Verlet: the first half step sees v = 0 (no damping), every later force
+    # evaluation sees v along F, so the force is (1 - gamma) F:
+    #   v(t) = (1 - gamma) F t / m + gamma F dt / (2 m)
+    return (1.0 - gamma) * f * t / m + gamma * f * DT / (2.0 * m)
+
+
+def constant_force(args, c):
+    gamma = 0.05
+    r = lmptest.Run(args, "in.damping_force", variables={"gamma": gamma, "tscale": 0.5}).require_ok()
+    d = r.table("force.dat")
+    c.true("force.dat has rows", len(d["t"]) == 11)
+    for t, m, v1x, v1y, v2x, v3x in zip(d["t"], d["m"], d["v1x"], d["v1y"], d["v2x"], d["v3x"]):
+        if t == 0.0:
+            continue
+        c.close(f"type 1 vx at t={t}", v1x, v_exact(t, m, F[0], gamma), rtol=1e-12)
+        c.close(f"type 1 vy at t={t}", v1y, v_exact(t, m, F[1], gamma), rtol=1e-12)
+        c.close(f"type 2 (scale 0.5) vx at t={t}", v2x, v_exact(t, m, F[0], 0.5 * gamma), rtol=1e-12)
+        c.close(f"type 3 (scale 1) vx at t={t}", v3x, v_exact(t, m, F[0], gamma), rtol=1e-12)
+        # the damping must act: undamped velocity is F t / m, 5 % more
+        c.true(f"damped slower than undamped at t={t}", v1x < 0.96 * F[0] * t / m)
+    r.cleanup()
+
+
+def atom_variable_scale(args, c):
+    gamma = 0.05
+    r = lmptest.Run(args, "in.damping_force", variables={"gamma": gamma, "use_var": 1}).require_ok()
+    d = r.table("force.dat")
+    for t, m, v1x, v2x, v3x in zip(d["t"], d["m"], d["v1x"], d["v2x"], d["v3x"]):
+        if t == 0.0:
+            continue
+        c.close(f"type 1 (v_ scale 0) vx at t={t}", v1x, F[0] * t / m, rtol=1e-12)
+        c.close(f"type 2 (v_ scale 0) vx at t={t}", v2x, F[0] * t / m, rtol=1e-12)
+        c.close(f"type 3 (v_ scale 2) vx at t={t}", v3x, v_exact(t, m, F[0], 2 * gamma), rtol=1e-12)
+    r.cleanup()
+
+
+def extrema(t, x):
+    """Times and values of the local extrema of |x| (parabola through 3 samples)."""
+    out = []
+    for i in range(1, len(x) - 1):
+        a, b, cc = abs(x[i - 1]), abs(x[i]), abs(x[i + 1])
+        if b >= a and b > cc:
+            h = t[i] - t[i - 1]
+            den = a - 2 * b + cc
+            s = 0.5 * (a - cc) / den if den != 0 else 0.0
+            out.append((t[i] + s * h, b - 0.25 * (a - cc) * s))
+    return out
+
+
+def spring(args, c):
+    gamma = 0.05
+    r = lmptest.Run(args, "in.damping_spring", variables={"gamma": gamma}).require_ok()
+    d = r.table("spring.dat")
+    k, m = 1.11, d["m"][0]
+    ext = extrema(d["t"], d["x"])
+    c.true(f"at least 8 half cycles (found {len(ext)} extrema)", len(ext) >= 8)
+    # amplitude after each half cycle: accelerating towards the tether the force is
+    # (1-gamma) k x, braking it is (1+gamma) k x; energy balance over the two quarters
+    # gives A_{j+1} = A_j sqrt((1-gamma)/(1+gamma)).
+    ratio = math.sqrt((1 - gamma) / (1 + gamma))
+    amps = [abs(d["x"][0])] + [a for _, a in ext]
+    for j in range(len(amps) - 1):
+        c.close(f"amplitude ratio of half cycle {j}", amps[j + 1] / amps[j], ratio, rtol=2e-4)
+    c.close("amplitude after all half cycles", amps[-1], amps[0] * ratio ** (len(amps) - 1), rtol=1e-3)
+    # half period: one quarter with stiffness (1-gamma)k, one with (1+gamma)k
+    half = 0.5 * math.pi * (math.sqrt(m / ((1 - gamma) * k)) + math.sqrt(m / ((1 + gamma) * k)))
+    times = [tt for tt, _ in ext]
+    for j in range(1, len(times)):
+        c.close(f"half period {j}", times[j] - times[j - 1], half, rtol=1e-3)
+    # without damping the amplitude must stay (the test can tell the difference)
+    r0 = lmptest.Run(args, "in.damping_spring", variables={"gamma": 0.0}).require_ok()
+    d0 = r0.table("spring.dat")
+    ext0 = extrema(d0["t"], d0["x"])
+    c.close("undamped amplitude kept", ext0[-1][1], abs(d0["x"][0]), rtol=1e-4)
+    r.cleanup()
+    r0.cleanup()
+
+
+def read_dump(path):
+    with open(path) as f:
+        lines = f.read().splitlines()
+    i = lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS")))
+    return [l.split() for l in lines[i + 1:] if l.strip()]
+
+
+def mpi(args, c):
+    serial = lmptest.Run(args, "in.damping_mpi", np=1).require_ok()
+    par = lmptest.Run(args, "in.damping_mpi", np=2).require_ok()
+    c.true("mpirun -np 2 ran on 2 ranks", "2 by 1 by 1 MPI processor grid" in par.stdout
+           or "1 by 2 by 1 MPI processor grid" in par.stdout)
+    a, b = read_dump(serial.path("final.dump")), read_dump(par.path("final.dump"))
+    c.true("same atom count", len(a) == len(b) == 400)
+    diff = sum(1 for ra, rb in zip(a, b) if ra != rb)
+    c.true(f"serial and 2 ranks write the same final state ({diff} of {len(a)} rows differ)", diff == 0)
+    moved = max(abs(float(r[4])) for r in a)
+    c.true("particles moved", moved > 0.0)
+    serial.cleanup()
+    par.cleanup()
+
+
+CASES = {"constant_force": constant_force, "atom_variable_scale": atom_variable_scale,
+         "spring": spring, "mpi": mpi}
+
+if __name__ == "__main__":
+    args = lmptest.parse_args()
+    c = lmptest.Checker(f"damping.{args.case}")
+    CASES[args.case](args, c)
+    c.finish()

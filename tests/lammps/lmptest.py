@@ -1,0 +1,104 @@
+"""Helpers for the deck tests: run our lmp (serial or under mpirun) on a deck in a
+scratch folder and read what it wrote.  Standard library only."""
+
+import argparse
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def parse_args(argv=None):
+    p = argparse.ArgumentParser()
+    p.add_argument("case", help="which check to run")
+    p.add_argument("--lmp", required=True, help="our lmp (a command, may carry arguments)")
+    p.add_argument("--mpiexec", default="mpirun")
+    p.add_argument("--keep", action="store_true", help="keep the scratch folder")
+    return p.parse_args(argv)
+
+
+def mpi_prefix(mpiexec, np):
+    """mpirun with what Open MPI needs here: as root it refuses to run without
+    --allow-run-as-root, and on 2 cores -np 2 plus helpers needs --oversubscribe."""
+    cmd = [mpiexec, "-np", str(np)]
+    try:
+        ver = subprocess.run([mpiexec, "--version"], capture_output=True, text=True).stdout
+    except OSError:
+        ver = ""
+    if "Open MPI" in ver or "OpenRTE" in ver:
+        cmd.append("--oversubscribe")
+        if hasattr(os, "geteuid") and os.geteuid() == 0:
+            cmd.append("--allow-run-as-root")
+    return cmd
+
+
+class Run:
+    """One lmp run of a deck from tests/lammps/decks in its own scratch folder."""
+
+    def __init__(self, args, deck, np=1, variables=None, workdir=None):
+        self.args = args
+        self.dir = workdir or tempfile.mkdtemp(prefix="asphalt-deck-")
+        shutil.copy(os.path.join(HERE, "decks", deck), self.dir)
+        cmd = [] if np == 1 else mpi_prefix(args.mpiexec, np)
+        cmd += shlex.split(args.lmp) + ["-in", deck, "-log", "log.lammps", "-nocite"]
+        for k, v in (variables or {}).items():
+            cmd += ["-var", k, str(v)]
+        self.cmd = cmd
+        r = subprocess.run(cmd, cwd=self.dir, capture_output=True, text=True, timeout=600)
+        self.returncode, self.stdout, self.stderr = r.returncode, r.stdout, r.stderr
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def require_ok(self):
+        if self.returncode != 0:
+            sys.stdout.write(self.stdout[-4000:])
+            sys.stderr.write(self.stderr[-4000:])
+            raise SystemExit(f"FAILED: {' '.join(self.cmd)} exited {self.returncode} in {self.dir}")
+        return self
+
+    def table(self, name):
+        """Columns of a `fix print ... title` file: dict name -> list of floats."""
+        with open(self.path(name)) as f:
+            lines = [l.split() for l in f if l.strip()]
+        head = lines[0]
+        if head and head[0] == "#":
+            head = head[1:]
+        cols = {h: [] for h in head}
+        for row in lines[1:]:
+            if row[0].startswith("#"):
+                continue
+            for h, x in zip(head, row):
+                cols[h].append(float(x))
+        return cols
+
+    def cleanup(self):
+        if not self.args.keep:
+            shutil.rmtree(self.dir, ignore_errors=True)
+
+
+class Checker:
+    """Collects failed assertions so that a test reports all of them, then exits."""
+
+    def __init__(self, name):
+        self.name, self.failures, self.count = name, [], 0
+
+    def close(self, what, got, want, rtol=0.0, atol=0.0):
+        self.count += 1
+        if not abs(got - want) <= atol + rtol * abs(want):
+            self.failures.append(f"{what}: got {got!r}, want {want!r} (rtol {rtol}, atol {atol})")
+
+    def true(self, what, cond):
+        self.count += 1
+        if not cond:
+            self.failures.append(what)
+
+    def finish(self):
+        for f in self.failures:
+            print("FAIL:", f)
+        print(f"{self.name}: {self.count - len(self.failures)} passed, {len(self.failures)} failed")
+        sys.exit(1 if self.failures else 0)

@@ -1,0 +1,70 @@
+/* Test program: plain LAMMPS (no styles of ours linked in) that loads the plugin .so the
+   way the PLUGIN package's `plugin load` does -- dlopen, lammpsplugin_init, and a
+   register function that puts each style into the style maps.  Debian's LAMMPS has no
+   PLUGIN package; this checks that our plugin build works through that interface.
+     plugin_host /path/to/asphaltdemplugin.so -in in.deck [lmp options]              */
+
+#include "force.h"
+#include "input.h"
+#include "lammps.h"
+#include "lammpsplugin.h"
+#include "modify.h"
+
+#include <dlfcn.h>
+#include <mpi.h>
+
+#include <cstdio>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+static int nregistered = 0;
+
+static void host_register(lammpsplugin_t *p, void *ptr)
+{
+  auto lmp = static_cast<LAMMPS *>(ptr);
+  if (strcmp(p->style, "fix") == 0)
+    (*lmp->modify->fix_map)[p->name] = (Modify::FixCreator) p->creator.v2;
+  else if (strcmp(p->style, "compute") == 0)
+    (*lmp->modify->compute_map)[p->name] = (Modify::ComputeCreator) p->creator.v2;
+  else if (strcmp(p->style, "pair") == 0)
+    (*lmp->force->pair_map)[p->name] = (Force::PairCreator) p->creator.v1;
+  else {
+    fprintf(stderr, "plugin_host: unsupported style kind %s\n", p->style);
+    MPI_Abort(MPI_COMM_WORLD, 2);
+  }
+  if (strcmp(p->version, lmp->version) != 0)
+    fprintf(stderr, "plugin_host: plugin built for LAMMPS '%s', host is '%s'\n", p->version,
+            lmp->version);
+  nregistered++;
+}
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  if (argc < 2) {
+    fprintf(stderr, "usage: plugin_host plugin.so [lmp options]\n");
+    return 2;
+  }
+  void *dso = dlopen(argv[1], RTLD_NOW | RTLD_GLOBAL);
+  if (!dso) {
+    fprintf(stderr, "plugin_host: %s\n", dlerror());
+    return 2;
+  }
+  auto init = (lammpsplugin_initfunc) dlsym(dso, "lammpsplugin_init");
+  if (!init) {
+    fprintf(stderr, "plugin_host: no lammpsplugin_init in %s\n", argv[1]);
+    return 2;
+  }
+  argv[1] = argv[0];    // LAMMPS sees the remaining options
+  auto lmp = new LAMMPS(argc - 1, argv + 1, MPI_COMM_WORLD);
+  (*init)(lmp, dso, (void *) &host_register);
+  if (nregistered == 0) {
+    fprintf(stderr, "plugin_host: the plugin registered no style\n");
+    return 2;
+  }
+  lmp->input->file();
+  delete lmp;
+  MPI_Finalize();
+  return 0;
+}

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Set up everything the project needs on Debian 12, then configure and build it.
+# Installs only what is missing, so it is quick when everything is already there.
+#   tools/setup.sh            packages + build (into ./build, or $BUILD_DIR)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD_DIR=${BUILD_DIR:-build}
+
+PACKAGES=(
+  g++ make cmake pkg-config xz-utils
+  lammps liblammps-dev openmpi-bin libopenmpi-dev
+  libeigen3-dev libgtest-dev libbenchmark-dev
+  python3 python3-numpy python3-matplotlib
+)
+
+SUDO=""
+if [ "$(id -u)" != 0 ]; then
+  if command -v sudo >/dev/null; then SUDO=sudo; else
+    echo "setup: not root and no sudo: install as root: apt-get install ${PACKAGES[*]}" >&2; exit 1
+  fi
+fi
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+# Debian's source archive: the build takes the full LAMMPS headers from the source
+# package of the installed LAMMPS (liblammps-dev ships only part of them).
+SRC_LIST=/etc/apt/sources.list.d/asphalt-dem-src.sources
+need_update=0
+if ! grep -rqsE '^(Types:.*deb-src|deb-src )' /etc/apt/sources.list /etc/apt/sources.list.d/; then
+  if [ -f /etc/apt/sources.list.d/debian.sources ]; then
+    # the machine's own archive entries (same URIs, suites, keyring), as deb-src
+    sed -E 's/^Types:.*/Types: deb-src/' /etc/apt/sources.list.d/debian.sources | $SUDO tee "$SRC_LIST" >/dev/null
+  elif [ -f /etc/apt/sources.list ] && grep -qE '^deb ' /etc/apt/sources.list; then
+    grep -E '^deb ' /etc/apt/sources.list | sed -E 's/^deb /deb-src /' \
+      | $SUDO tee /etc/apt/sources.list.d/asphalt-dem-src.list >/dev/null
+  else
+    echo "setup: no Debian apt source found to derive a deb-src entry from" >&2; exit 1
+  fi
+  echo "setup: enabled Debian's source archive ($SRC_LIST)"
+  need_update=1
+fi
+
+if [ ${#missing[@]} -gt 0 ] || [ $need_update = 1 ]; then
+  echo "setup: apt-get update"
+  $SUDO apt-get update -qq
+fi
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  $SUDO env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# configure once (CMake fetches and unpacks the LAMMPS source headers), then build
+if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
+  cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release
+fi
+cmake --build "$BUILD_DIR" -j "$(nproc)"
