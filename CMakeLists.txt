@@ -33,4 +33,5 @@ if(ASPHALT_DEM_WITH_LAMMPS)
   include(LammpsHeaders)  # Debian's LAMMPS + the matching full source headers
   add_subdirectory(src/lammps)
   add_subdirectory(tests/lammps)
+  add_subdirectory(tests/cmake)
 endif()

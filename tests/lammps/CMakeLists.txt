@@ -54,3 +54,6 @@ add_test(NAME plugin.damping_constant_force
                  --lmp "$<TARGET_FILE:plugin_host> $<TARGET_FILE:asphaltdemplugin>"
                  --mpiexec ${MPIEXEC_EXECUTABLE})
 set_tests_properties(plugin.damping_constant_force PROPERTIES LABELS "deck;plugin")
+
+# our lmp runs a deck of stock styles exactly like Debian's lmp
+deck_check(lmp.parity_with_debian_lmp check_parity.py granular)

@@ -1,0 +1,1 @@
+# A stand-in LAMMPS package of another version, for the configure-error test.
