@@ -1,0 +1,10 @@
+# The LAMMPS-free VEPD contact-law core (issue 3).
+add_library(vepd_core STATIC
+  params.cpp
+  param_file.cpp
+  bond_law.cpp)
+target_include_directories(vepd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_features(vepd_core PUBLIC cxx_std_17)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(vepd_core PRIVATE -Wall -Wextra -Wpedantic)
+endif()

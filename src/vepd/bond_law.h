@@ -1,0 +1,354 @@
+// vepd/bond_law.h -- the cohesive VEPD bond (Eqs. 7-21), LAMMPS-free.
+//
+// Sign and frame conventions (the adapter must follow them):
+//   n   unit normal from particle j to particle i (LAMMPS: del = x_i - x_j)
+//   du_n  increase of the centre distance over the step (tension positive)
+//   du_s  relative tangential displacement of i w.r.t. j at the contact point over
+//         the step (translation + rotation), in the CURRENT contact frame:
+//         2D: one scalar along t = (-n_y, n_x);  3D: a 3-vector (global axes) in
+//         the contact plane.  In 3D call rotate_shear(state, n) BEFORE update()
+//         whenever the normal changed.
+//   output  sig_n (tension > 0) and sig_s (same sense as the shear displacement),
+//         per unit area [Pa].  Force on i: F_i = -A_c (sig_n n + sig_s) (2D:
+//         sig_s times t), force on j = -F_i; torque from the shear force at the
+//         contact point.
+// State: a flat array of state_size() doubles (fix neigh/history); see Layout.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "vepd/ep_return.h"
+#include "vepd/params.h"
+
+namespace vepd {
+
+// Counters; pass one by pointer to update(), sum them in the adapter.
+struct Stats {
+  std::uint64_t updates = 0;          // bond updates of intact bonds
+  std::uint64_t plastic_returns = 0;  // (sub)increments that needed a return
+  std::uint64_t apex_returns = 0;     // ... of which ended at the tensile apex
+  std::uint64_t ep_iterations = 0;    // outer residual evaluations, all returns
+  std::uint64_t inner_iterations = 0; // damage-consistency iterations inside them
+  std::uint64_t substeps = 0;         // extra (sub)increments created by substepping
+  std::uint64_t nonconverged = 0;     // returns that used the fallback (see docs)
+  std::uint64_t ve_damage_solves = 0; // steps with active VE damage growth
+  std::uint64_t ve_damage_iterations = 0;
+  std::uint64_t breaks = 0;           // bonds broken
+  void add(const Stats& o) {
+    updates += o.updates; plastic_returns += o.plastic_returns; apex_returns += o.apex_returns;
+    ep_iterations += o.ep_iterations; inner_iterations += o.inner_iterations; substeps += o.substeps;
+    nonconverged += o.nonconverged; ve_damage_solves += o.ve_damage_solves;
+    ve_damage_iterations += o.ve_damage_iterations; breaks += o.breaks;
+  }
+};
+
+struct BondOutput {
+  double sig_n = 0.0;                 // total normal stress, Eq. 19 [Pa]
+  double sig_s[3] = {0.0, 0.0, 0.0};  // total shear stress, Eq. 20 (first NS entries)
+  double ve_n = 0.0, ep_n = 0.0;      // parts: sigma_ve^n, sigma_ep^n
+  double ve_s[3] = {0.0, 0.0, 0.0}, ep_s[3] = {0.0, 0.0, 0.0};
+  double d_ep = 0.0, d_ve = 0.0;      // damage after the step
+  double w_plastic = 0.0;  // sigma_ep(end) . du_p summed over (sub)increments [J/m^2]
+  double w_damage = 0.0;   // Y dD_ep, Y = 1/2 k0n <e_n>^2 + 1/2 k0s |e_s|^2   [J/m^2]
+  int ep_iterations = 0;   // outer iterations of this step's return(s)
+  int ep_substeps = 1;     // (sub)increments used
+  bool plastic = false;    // a return happened
+  bool apex = false;       // ... at the tensile apex
+  bool nonconverged = false;  // the fallback was used (counted in Stats::nonconverged)
+  bool broken = false;        // the bond is broken after this step (stresses are 0)
+  bool just_broken = false;   // it broke in this step
+};
+
+// Offsets into the state array.
+struct Layout {
+  int ns = 1, narms = 0;
+  bool dve_on = false;
+  static constexpr int FLAG = 0;  // 0 = not a bond, 1 = intact bond, 2 = broken bond
+  static constexpr int RREF = 1;  // reference centre distance (adapter's; untouched by update)
+  static constexpr int UN = 2;    // u_n: normal displacement since bond creation [m]
+  static constexpr int EN = 3;    // e_n = u_n - u_p^n: elastic normal displacement of the EP spring [m]
+  static constexpr int KAPN = 4;  // kappa_n = sum |du_p^n| [m]
+  static constexpr int KAPS = 5;  // kappa_s = sum |du_p^s| [m]
+  static constexpr int XI = 6;    // xi = kappa_n/uc_n + kappa_s/uc_s
+  static constexpr int YEP = 7;   // 1 - D_ep = exp(-xi)   (Eq. 18; stored as 1-D for precision near D = 1)
+  static constexpr int ES = 8;    // e_s[ns]: elastic shear displacement of the EP spring [m]
+  int dve = -1;   // D_ve (only when VE damage is on)
+  int arms = 0;   // arm i at arms + i*(1+ns): s_n^i [Pa], s_s^i[ns] [Pa] (undamaged arm stresses)
+  int lin = 0;    // lin[ns]: linear-law shear spring used once the bond is broken (LinearLaw)
+  int size = 0;
+  int arm(int i) const { return arms + i * (1 + ns); }
+};
+
+class BondLaw;
+using BondKernel = void (*)(const BondLaw&, double*, double, double, const double*, BondOutput&, Stats*);
+
+class BondLaw {
+ public:
+  static constexpr int kMaxStaticArms = 4;  // 0..4 arms compiled, more -> runtime loop
+
+  // dim = 2 or 3; dt > 0.  Throws ParameterError.
+  BondLaw(const VepdParams& p, int dim, double dt);
+
+  void set_timestep(double dt);  // recomputes exp(-dt/tau_i) etc.
+  double timestep() const { return dt_; }
+  int dim() const { return dim_; }
+  int ns() const { return lay_.ns; }
+  int narms() const { return narms_; }
+  bool ve_damage_on() const { return dmg_; }
+  const VepdParams& params() const { return p_; }
+  const Layout& layout() const { return lay_; }
+  int state_size() const { return lay_.size; }
+  int linear_offset() const { return lay_.lin; }
+  static int state_size(const VepdParams& p, int dim);
+
+  // Zero the state and mark an intact, stress-free bond with reference distance r_ref.
+  void init_bond(double* st, double r_ref) const;
+
+  // One step.  inv_L = 1/L (Eq. 22).  du_s has ns() entries.
+  void update(double* st, double inv_L, double du_n, const double* du_s, BondOutput& out,
+              Stats* stats = nullptr) const {
+    kernel_(*this, st, inv_L, du_n, du_s, out, stats);
+  }
+  BondKernel kernel() const { return kernel_; }  // the selected instantiation
+
+  // The stresses of the current state, without advancing it (no time passes): what
+  // the adapter needs when forces are re-evaluated at the start of a run or after a
+  // restart.  Same output fields as update() (iterations 0, nothing "just" happened).
+  void evaluate(const double* st, double inv_L, BondOutput& out) const;
+
+  // 3D: rotate every stored shear vector of an intact bond onto the plane normal to
+  // n (unit): project, then rescale to the old magnitude (as pair granular does).
+  void rotate_shear(double* st, const double n[3]) const;
+
+  // Geometry-dependent rule (see params.h); the adapter calls it with the largest L.
+  SofteningCheck check_softening(double L) const { return vepd::check_softening(p_, L); }
+  void require_softening(double L, bool shear_too = false) const { vepd::require_softening(p_, L, shear_too); }
+
+  // Stiffness per unit area for time-step estimates [Pa/m].
+  double k0n(double inv_L) const { return p_.E0 * inv_L; }
+  double arm_kn_max(double inv_L) const;   // max_i K_m^{i,n}
+  double instantaneous_kn(double inv_L) const { return (sum_Ek_ + p_.E0) * inv_L; }
+  double instantaneous_ks(double inv_L) const { return (sum_Ek_ / p_.ve_ratio + p_.E0 / p_.k_ratio) * inv_L; }
+
+  // Accessors for a state.
+  static bool intact(const double* st) { return st[Layout::FLAG] == 1.0; }
+  static bool broken(const double* st) { return st[Layout::FLAG] == 2.0; }
+  static double D_ep(const double* st) { return 1.0 - st[Layout::YEP]; }
+  double D_ve(const double* st) const { return lay_.dve >= 0 ? st[lay_.dve] : 0.0; }
+  static double u_n(const double* st) { return st[Layout::UN]; }
+  static double u_p_n(const double* st) { return st[Layout::UN] - st[Layout::EN]; }  // plastic normal
+
+  // ---- internals used by the kernels (public for the templates) ----
+  VepdParams p_;
+  int dim_ = 2, narms_ = 0;
+  bool dmg_ = false;
+  Layout lay_;
+  double dt_ = 0.0;
+  std::vector<double> tau_, a_, gE_;  // per arm: tau, exp(-dt/tau), E_k (1-a) tau/dt
+  double sum_Ek_ = 0.0;
+  double ve_inv_ = 1.0;       // 1/ve_ratio
+  double kr_inv_ = 1.0;       // 1/k_ratio
+  double dtT_ = 0.0, B_ = 1.0, smn_inv_ = 0.0, sms_inv_ = 0.0;
+  double Dbreak_ = 1.0 - 1e-3;
+  EpConst ep_;
+  BondKernel kernel_ = nullptr;
+};
+
+// ---------------------------------------------------------------------------
+namespace detail {
+
+struct EpAcc {
+  double w_plastic = 0.0;
+  int iters = 0, inner = 0, substeps = 1, returns = 0, apex = 0;
+  bool nonconv = false;
+};
+
+// EP section over one increment (du_n, du_s), with bisection substepping when the
+// fully implicit system has no bracket.  en, es, xi, kapn, kaps updated in place.
+template <int NS>
+void ep_advance(const EpConst& c, double k, double ks, int maxdepth, double& en, double* es, double dun,
+                const double* dus, double& xi, double& y, double& kapn, double& kaps, EpAcc& acc, int depth) {
+  double es_tr[NS];
+  double q2 = 0.0;
+  for (int j = 0; j < NS; ++j) { es_tr[j] = es[j] + dus[j]; q2 += es_tr[j] * es_tr[j]; }
+  const double en_tr = en + dun, q_tr = std::sqrt(q2);
+  const double r = yield_residual(c, ep_sigma_n(k, en_tr, y), ks * y * q_tr, y);
+  if (r <= c.rtol) {  // elastic: F <= tol and sigma_n <= b
+    en = en_tr;
+    for (int j = 0; j < NS; ++j) es[j] = es_tr[j];
+    return;
+  }
+  EpResult R = ep_return(c, k, ks, en_tr, q_tr, xi);
+  acc.iters += R.iters;
+  acc.inner += R.inner;
+  if (!R.ok) {
+    if (depth < maxdepth) {
+      double h[NS];
+      for (int j = 0; j < NS; ++j) h[j] = 0.5 * dus[j];
+      acc.substeps += 1;
+      ep_advance<NS>(c, k, ks, maxdepth, en, es, 0.5 * dun, h, xi, y, kapn, kaps, acc, depth + 1);
+      ep_advance<NS>(c, k, ks, maxdepth, en, es, 0.5 * dun, h, xi, y, kapn, kaps, acc, depth + 1);
+      return;
+    }
+    R = ep_fallback(c, k, ks, en_tr, q_tr, xi);
+    acc.iters += R.iters;
+    acc.nonconv = true;
+  }
+  acc.returns += 1;
+  if (R.kind == EpKind::Apex) acc.apex += 1;
+  const double sc = (q_tr > 0.0) ? R.q / q_tr : 0.0;
+  for (int j = 0; j < NS; ++j) es[j] = es_tr[j] * sc;
+  en = R.en;
+  if (R.xi > xi) xi = R.xi;  // monotone by construction; guards roundoff
+  kapn += R.dupn;
+  kaps += R.dups;
+  y = std::exp(-xi);
+  acc.w_plastic += ep_sigma_n(k, R.en, y) * R.dupn + ks * y * R.q * R.dups;  // sigma(end) . du_p
+}
+
+// Backward Euler for Eq. 11 with the undamaged arm stresses of the end of the step:
+//   D1 = D0 + dt T X(D1)^B,  X(D) = <(1-D) Pn - 1> + <(1-D) Ps - 1>,
+//   Pn = <S_n>/sigma_max_n, Ps = |S_s|/sigma_max_s.
+// X decreases with D, so the equation has exactly one root in [D0, min(D0 + dt T X(D0)^B, 1 - 1/max P)].
+inline double ve_damage_step(double D0, double dtT, double B, double Pn, double Ps, int& iters) {
+  auto X = [&](double D, double& dX) {
+    const double y = 1.0 - D;
+    double x = 0.0;
+    dX = 0.0;
+    if (y * Pn > 1.0) { x += y * Pn - 1.0; dX -= Pn; }
+    if (y * Ps > 1.0) { x += y * Ps - 1.0; dX -= Ps; }
+    return x;
+  };
+  double dX0;
+  const double X0 = X(D0, dX0);
+  if (!(X0 > 0.0)) return D0;
+  const double Pmax = std::fmax(Pn, Ps);
+  const double Dstar = 1.0 - 1.0 / Pmax;  // X(Dstar) = 0, Dstar > D0
+  const double inc0 = dtT * std::pow(X0, B);
+  double hi = D0 + inc0;
+  if (!(hi < Dstar)) hi = Dstar;
+  auto g = [&](double D) {
+    double dX;
+    const double x = X(D, dX);
+    const double xb = (x > 0.0) ? std::pow(x, B) : 0.0;
+    const double dxb = (x > 0.0) ? B * xb / x * dX : 0.0;
+    return Eval{D - D0 - dtT * xb, 1.0 - dtT * dxb};
+  };
+  const double glo = -inc0, ghi = g(hi).f;
+  if (ghi <= 0.0) return std::fmin(hi, 1.0);
+  auto S = bracket_solve(g, D0, hi, glo, ghi, 4e-16 * std::fmax(hi, 1e-300), 200);
+  iters += S.iters;
+  double D = S.x;
+  if (D < D0) D = D0;
+  if (D > 1.0) D = 1.0;
+  return D;
+}
+
+template <int NS, int NA, bool DMG>
+void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const double* dus, BondOutput& out,
+                 Stats* stats) {
+  out = BondOutput{};
+  if (st[Layout::FLAG] != 1.0) {
+    out.broken = (st[Layout::FLAG] == 2.0);
+    return;
+  }
+  const Layout& lay = L.lay_;
+  st[Layout::UN] += dun;
+
+  // ---- viscoelastic section: exact exponential integration (constant rate in the step)
+  const int na = (NA >= 0) ? NA : L.narms_;
+  double Sn = 0.0, Ss[NS];
+  for (int j = 0; j < NS; ++j) Ss[j] = 0.0;
+  double* arm = st + lay.arms;
+  for (int i = 0; i < na; ++i, arm += 1 + NS) {
+    const double a = L.a_[i], g = L.gE_[i] * inv_L, gs = g * L.ve_inv_;
+    arm[0] = a * arm[0] + g * dun;  // s(t+dt) = a s + K tau (1-a) du/dt
+    Sn += arm[0];
+    for (int j = 0; j < NS; ++j) {
+      arm[1 + j] = a * arm[1 + j] + gs * dus[j];
+      Ss[j] += arm[1 + j];
+    }
+  }
+  double yv = 1.0;
+  if constexpr (DMG) {
+    double D0 = st[lay.dve];
+    double ss2 = 0.0;
+    for (int j = 0; j < NS; ++j) ss2 += Ss[j] * Ss[j];
+    const double Pn = (Sn > 0.0 ? Sn : 0.0) * L.smn_inv_, Ps = std::sqrt(ss2) * L.sms_inv_;
+    if ((1.0 - D0) * Pn > 1.0 || (1.0 - D0) * Ps > 1.0) {
+      int it = 0;
+      const double D1 = ve_damage_step(D0, L.dtT_, L.B_, Pn, Ps, it);
+      if (stats) { stats->ve_damage_solves++; stats->ve_damage_iterations += it; }
+      st[lay.dve] = D1;
+      D0 = D1;
+    }
+    yv = 1.0 - D0;
+    out.d_ve = D0;
+  }
+  out.ve_n = (Sn > 0.0) ? yv * Sn : Sn;  // Eq. 9 (compression undamaged)
+  for (int j = 0; j < NS; ++j) out.ve_s[j] = yv * Ss[j];  // Eq. 10 as superseded by Eq. 20
+
+  // ---- elastoplastic section: implicit return mapping
+  const double k = L.p_.E0 * inv_L, ks = k * L.kr_inv_;
+  double en = st[Layout::EN];
+  double* es = st + Layout::ES;
+  double xi = st[Layout::XI], kapn = st[Layout::KAPN], kaps = st[Layout::KAPS];
+  const double y_old = st[Layout::YEP];
+  double yep = y_old;
+  EpAcc acc;
+  ep_advance<NS>(L.ep_, k, ks, L.p_.ep_max_depth, en, es, dun, dus, xi, yep, kapn, kaps, acc, 0);
+  st[Layout::EN] = en;
+  if (acc.returns > 0) {
+    if (yep > y_old) yep = y_old;
+    st[Layout::XI] = xi;
+    st[Layout::KAPN] = kapn;
+    st[Layout::KAPS] = kaps;
+    st[Layout::YEP] = yep;
+  }
+  const double Dep = -std::expm1(-xi);
+  out.ep_n = (en > 0.0) ? k * yep * en : k * en;  // Eq. 12
+  double es2 = 0.0;
+  for (int j = 0; j < NS; ++j) { out.ep_s[j] = ks * yep * es[j]; es2 += es[j] * es[j]; }  // Eq. 13
+  out.d_ep = Dep;
+  out.w_plastic = acc.w_plastic;
+  out.w_damage = 0.5 * (k * (en > 0.0 ? en * en : 0.0) + ks * es2) * (y_old - yep);
+  out.ep_iterations = acc.iters;
+  out.ep_substeps = acc.substeps;
+  out.plastic = acc.returns > 0;
+  out.apex = acc.apex > 0;
+  out.nonconverged = acc.nonconv;
+  if (stats) {
+    stats->updates++;
+    stats->plastic_returns += acc.returns;
+    stats->apex_returns += acc.apex;
+    stats->ep_iterations += acc.iters;
+    stats->inner_iterations += acc.inner;
+    stats->substeps += acc.substeps - 1;
+    if (acc.nonconv) stats->nonconverged++;
+  }
+
+  // ---- breakage (choice: D >= 1 - eps or u_n > break distance)
+  const double dve = DMG ? out.d_ve : 0.0;
+  if (yep <= L.p_.break_eps || dve >= L.Dbreak_ || st[Layout::UN] > L.p_.break_distance) {
+    st[Layout::FLAG] = 2.0;
+    const double dep = out.d_ep;
+    out = BondOutput{};
+    out.d_ep = dep;
+    out.d_ve = dve;
+    out.broken = out.just_broken = true;
+    out.plastic = acc.returns > 0;
+    out.apex = acc.apex > 0;
+    out.nonconverged = acc.nonconv;
+    out.ep_iterations = acc.iters;
+    out.ep_substeps = acc.substeps;
+    if (stats) stats->breaks++;
+    return;
+  }
+  out.sig_n = out.ve_n + out.ep_n;  // Eq. 7 / 19
+  for (int j = 0; j < NS; ++j) out.sig_s[j] = out.ve_s[j] + out.ep_s[j];  // Eq. 20
+}
+
+}  // namespace detail
+}  // namespace vepd

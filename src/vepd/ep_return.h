@@ -1,0 +1,295 @@
+// vepd/ep_return.h -- elastoplastic-damage section (Eqs. 12-18): yield function
+// and the implicit return mapping.  Scalar core: the shear return is radial
+// (sigma_s is parallel to the trial elastic shear displacement, because
+// dG/dsigma_s = 2 sigma_s), so only the magnitude q = |e_s| enters here.
+//
+// Notation (per unit area, tension positive):
+//   e_n, q       elastic displacements of the EP spring (normal, |shear|)
+//   k, ks        k0n = E0/L, k0s = k0n/k_ratio                     [Pa/m]
+//   xi           damage "strain" kappa_n/uc_n + kappa_s/uc_s;  D = 1 - exp(-xi)  (Eq. 18)
+//   y = 1 - D
+//   sigma_n = k y e_n (e_n > 0), k e_n (e_n <= 0);  sigma_s = ks y q        (Eqs. 12-13)
+//   a = C0 y, b = sigma0t y, t = tan(phi), tp = tan(psi)
+//   F = (beta sigma_s)^2 - (a - sigma_n t)^2 + (a - b t)^2               (Eq. 14)
+//   flow: du_p^n = dgam tp (a - sigma_n tp), du_p^s = dgam sigma_s        (Eqs. 16-17, lambda = dgam/2)
+// The normalised residual used everywhere (bounded, overflow-free):
+//   r = (sA - sB)/(sA + sB),  sA = sqrt(beta^2 sigma_s^2 + (a - b t)^2),  sB = a - sigma_n t,
+// so that F = r (sA + sB)^2; beyond the apex (sigma_n > b) r is continued by a
+// positive C^1 extension, which makes "r <= 0" exactly the elastic domain
+// "F <= 0 and sigma_n <= b".
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+#include "vepd/roots.h"
+
+namespace vepd {
+
+struct EpConst {
+  double C0 = 0, s0t = 0, t = 0, tp = 0, beta = 0;
+  double c0t = 0;        // C0 - sigma0t t  (> 0 by validation)
+  double pstar = 0;      // C0/tan(psi): vertex of the potential (inf if psi = 0)
+  double ucn_inv = 0, ucs_inv = 0;
+  double rtol = 1e-12;
+  int maxit = 200;
+};
+
+namespace detail {
+
+// (A - B)/(A + B) for A, B >= 0 without overflow or 0/0.
+inline double ratio(double A, double B) {
+  if (A == B) return 0.0;
+  if (A > B) { const double q = B / A; return (1.0 - q) / (1.0 + q); }
+  const double q = A / B;
+  return -(1.0 - q) / (1.0 + q);
+}
+
+}  // namespace detail
+
+// sqrt(x^2 + y^2) for x, y >= 0: plain formula in the common range, hypot (slow) outside.
+inline double norm2(double x, double y) {
+  const double m = std::fmax(x, y);
+  if (m < 1e150 && m > 1e-150) return std::sqrt(x * x + y * y);
+  return std::hypot(x, y);
+}
+
+// Normalised yield residual r(sigma_n, |sigma_s|, y); r <= 0 <=> admissible.
+inline double yield_residual(const EpConst& c, double sn, double ss, double y) {
+  const double b = c.s0t * y, cc = c.c0t * y;
+  if (!(cc > 0.0)) {  // y == 0: no cohesion, no tensile strength left (D = 1 exactly)
+    if (sn > 0.0) return 1.0 + sn;
+    return detail::ratio(c.beta * ss, -sn * c.t);
+  }
+  const double sA = norm2(c.beta * ss, cc);
+  if (sn <= b) return detail::ratio(sA, c.C0 * y - sn * c.t);
+  return detail::ratio(sA, cc) + c.t * (sn - b) / cc;  // positive extension beyond the apex
+}
+
+inline double ep_sigma_n(double k, double en, double y) { return en > 0.0 ? k * y * en : k * en; }
+
+enum class EpKind : int { Elastic = 0, Smooth = 1, Apex = 2, Fallback = 3, Collapse = 4 };
+
+struct EpResult {
+  bool ok = false;   // false: no bracket for the fully implicit system (caller substeps)
+  EpKind kind = EpKind::Elastic;
+  double en = 0, q = 0;      // new elastic displacements
+  double dupn = 0, dups = 0; // plastic increments (normal, |shear|), both >= 0
+  double xi = 0;             // new damage strain
+  int iters = 0, inner = 0;
+  bool converged = true;
+};
+
+namespace detail {
+
+inline void finish_explicit(const EpConst& c, double xi0, EpResult& R) {
+  R.xi = xi0 + std::fabs(R.dupn) * c.ucn_inv + R.dups * c.ucs_inv;  // Eq. 18 with magnitudes
+}
+
+// Apex return: sigma = (b, 0).  Because sigma_n = k y e_n and b = sigma0t y in
+// tension, the elastic normal displacement at the apex is sigma0t/k for every D.
+inline EpResult apex_return(const EpConst& c, double k, double en_tr, double q_tr, double xi0) {
+  EpResult R;
+  R.ok = true;
+  R.kind = EpKind::Apex;
+  R.en = c.s0t / k;
+  R.q = 0.0;
+  R.dupn = std::fmax(en_tr - R.en, 0.0);
+  if (en_tr < R.en) R.en = en_tr;  // (only reached through the collapse fallback)
+  R.dups = q_tr;
+  finish_explicit(c, xi0, R);
+  return R;
+}
+
+// Case S (psi = 0, any trial below the apex): no normal flow (e_n = e_n^tr), unknown
+// = plastic shear increment dups = s q_tr in [0, q_tr].  D is explicit in it
+// (xi = xi0 + dups/uc_s), so no inner solve; at s = 1 (all shear plastic) the
+// state is admissible because sigma_n < b, so [0, 1] is always a bracket.
+// (A dgam-parametrisation fails here: when uc_s << C0/k0s the consistent dgam
+// ~ 1/(1-D) overflows.)
+struct CaseS {
+  const EpConst& c;
+  double k, ks, en_tr, q_tr, xi0;
+  struct Out { double r, en, q, dupn, dups, xi, y; };
+  Out solve_at(const SPoint& P) const {
+    const double dups = q_tr * P.s, q = q_tr * P.oms;
+    const double xi = xi0 + dups * c.ucs_inv, y = std::exp(-xi);
+    return Out{yield_residual(c, ep_sigma_n(k, en_tr, y), ks * y * q, y), en_tr, q, 0.0, dups, xi, y};
+  }
+  Eval operator()(const SPoint& P) const { return Eval{solve_at(P).r}; }
+};
+
+// Case P (psi > 0, any trial): unknown = normal plastic increment u = du_p^n >= 0,
+// so e_n = e_n^tr - u.  Eq. 16 gives dgam = u / (tp (a - tp sigma_n)) explicitly, and
+// the curve u -> (sigma_n, sigma_s, D) is one continuous branch through the kink of
+// the normal law at e_n = 0 (a dgam-parametrisation folds there: dgam(u) rises to
+// e_tr/(tp a) and falls back to 1/(k tp^2) as u -> inf).  r(0) > 0 and r -> -inf
+// as u -> inf (sigma_n -> -inf, sigma_s bounded), so a bracket always exists.
+// u(s) = U0 s/(1-s).  Tension part: D-free (effective x = dgam y); compression part:
+// damage solved consistently (monotone equation in xi).
+struct CaseP {
+  const EpConst& c;
+  double k, ks, en_tr, q_tr, xi0, U0;
+  mutable int inner = 0;
+  struct Out { double r, en, q, dupn, dups, xi, y; };
+  Out solve_at(const SPoint& P) const {
+    const double u = U0 * (P.s / P.oms);
+    const double en = en_tr - u;
+    if (en > 0.0) {
+      const double p = k * en;
+      const double x = u / (c.tp * (c.C0 - c.tp * p));
+      const double Q = ks * q_tr / (1.0 + x * ks);
+      const double dups = x * Q;
+      const double xi = xi0 + u * c.ucn_inv + dups * c.ucs_inv;
+      return Out{yield_residual(c, p, Q, 1.0), en, Q / ks, u, dups, xi, std::exp(-xi)};
+    }
+    const double sn = k * en, ae = -c.tp * sn;  // tp k |e_n| >= 0
+    // P(y) = dgam g_s = u ks y / (tp (C0 y + tp k |e_n|))
+    auto Pf = [&](double y) { return u * ks * y / (c.tp * (c.C0 * y + ae)); };
+    auto h = [&](double xi) {
+      const double y = std::exp(-xi), Pv = Pf(y);
+      const double dups = q_tr * Pv / (1.0 + Pv);
+      const double dP = u * ks * ae / (c.tp * (c.C0 * y + ae) * (c.C0 * y + ae));
+      const double d = y * q_tr * dP / ((1.0 + Pv) * (1.0 + Pv));
+      return Eval{xi - xi0 - u * c.ucn_inv - dups * c.ucs_inv, 1.0 + d * c.ucs_inv};
+    };
+    const double h0 = h(xi0).f;
+    double xi = xi0;
+    if (h0 < 0.0) {
+      const double hi = xi0 - h0;
+      const double h1 = h(hi).f;
+      if (h1 <= 0.0) xi = hi;
+      else {
+        const double ftol = 4.0 * std::numeric_limits<double>::epsilon() * std::fmax(1.0, hi);
+        auto S = bracket_solve(h, xi0, hi, h0, h1, ftol, c.maxit);
+        inner += S.iters;
+        xi = S.x;
+      }
+    }
+    const double y = std::exp(-xi), Pv = Pf(y);
+    const double q = q_tr / (1.0 + Pv);
+    return Out{yield_residual(c, sn, ks * y * q, y), en, q, u, q_tr * Pv / (1.0 + Pv), xi, y};
+  }
+  Eval operator()(const SPoint& P) const { return Eval{solve_at(P).r}; }
+};
+
+}  // namespace detail
+
+// Full return for one (sub)increment.  Preconditions: the trial state
+// (en_tr, q_tr, D = 1 - exp(-xi0)) violates the elastic domain.
+namespace detail {
+// No bracket: if the damage at the far end of the path underflows (1 - D = exp(-xi)
+// == 0, i.e. xi > ~745) the exact answer is the fully damaged state (zero stress;
+// the bond breaks for any break_eps): return it.  Otherwise report failure.
+template <class O>
+EpResult full_damage_or_fail(const O& o, int inner, EpResult R) {
+  R.inner = inner;
+  if (o.y == 0.0) {
+    R.ok = true;
+    R.kind = EpKind::Collapse;
+    R.en = o.en;
+    R.q = o.q;
+    R.dupn = o.dupn;
+    R.dups = o.dups;
+    R.xi = o.xi;
+    return R;
+  }
+  R.ok = false;
+  return R;
+}
+}  // namespace detail
+
+inline EpResult ep_return(const EpConst& c, double k, double ks, double en_tr, double q_tr, double xi0) {
+  using namespace detail;
+  const double kp = k * c.tp * c.tp;
+  EpResult R;
+  const double ftol = c.rtol;
+  static const double kHi[] = {0.5, 1e-2, 1e-4, 1e-8, 1e-16, 1e-32, 1e-64, 1e-128, 1e-256};
+  const double y0 = std::exp(-xi0);
+  const double r0 = yield_residual(c, ep_sigma_n(k, en_tr, y0), ks * y0 * q_tr, y0);  // > 0
+  // bracket search on s in [0,1): first point with r <= 0
+  auto bracket = [&](auto& fn, SPoint& lo, SPoint& hi, double& flo, double& fhi) {
+    lo = SPoint{0.0, 1.0};
+    flo = r0;
+    for (double o : kHi) {
+      hi = SPoint{1.0 - o, o};
+      fhi = fn(hi).f;
+      R.iters++;
+      if (fhi <= 0.0) return true;
+      lo = hi;
+      flo = fhi;
+    }
+    return false;
+  };
+  if (en_tr > 0.0) {
+    const double p_tr = k * en_tr;
+    // beyond the potential's vertex no smooth return exists; with q_tr = 0 the
+    // smooth return path ends exactly at the apex (p = sigma0t), so take it directly
+    if ((c.tp > 0.0 && p_tr >= c.pstar) || (c.tp == 0.0 && p_tr >= c.s0t) || (q_tr == 0.0 && p_tr >= c.s0t))
+      return apex_return(c, k, en_tr, q_tr, xi0);
+  }
+  if (c.tp > 0.0) {  // ---- dilatant: Case P, parametrised by the normal plastic increment
+    const double sn_tr = ep_sigma_n(k, en_tr, y0);
+    const double dg_scale = 1.0 / (ks * y0 + kp);
+    double U0 = dg_scale * c.tp * (c.C0 * y0 - c.tp * sn_tr);
+    U0 = std::fmax(U0, 1e-12 * (std::fabs(en_tr) + c.s0t / k));
+    CaseP Pc{c, k, ks, en_tr, q_tr, xi0, U0};
+    SPoint lo, hi;
+    double flo, fhi;
+    if (!bracket(Pc, lo, hi, flo, fhi)) return full_damage_or_fail(Pc.solve_at(hi), Pc.inner, R);
+    auto S = bracket_solve(Pc, lo, hi, flo, fhi, ftol, c.maxit);
+    R.iters += S.iters;
+    R.converged = S.converged;
+    const auto o = Pc.solve_at((S.fx <= ftol) ? S.x : S.hi);
+    R.inner = Pc.inner;
+    R.ok = true;
+    R.kind = EpKind::Smooth;
+    R.en = o.en;
+    R.q = o.q;
+    R.dupn = o.dupn;
+    R.dups = o.dups;
+    R.xi = o.xi;
+    return R;
+  }
+  // ---- psi = 0: Case S, parametrised by the plastic shear increment
+  CaseS Sc{c, k, ks, en_tr, q_tr, xi0};
+  const SPoint lo{0.0, 1.0}, hi{1.0, 0.0};
+  const double fhi = Sc(hi).f;
+  R.iters++;
+  if (!(fhi <= 0.0)) {
+    // sigma_n >= b up to roundoff (trial at the apex, e_n^tr = sigma0t/k within an ulp)
+    if (en_tr > 0.0) return apex_return(c, k, en_tr, q_tr, xi0);
+    return full_damage_or_fail(Sc.solve_at(hi), 0, R);  // guard only (cannot happen)
+  }
+  auto S = bracket_solve(Sc, lo, hi, r0, fhi, ftol, c.maxit);
+  R.iters += S.iters;
+  R.converged = S.converged;
+  const auto o = Sc.solve_at((S.fx <= ftol) ? S.x : S.hi);
+  R.ok = true;
+  R.kind = EpKind::Smooth;
+  R.en = o.en;
+  R.q = o.q;
+  R.dupn = 0.0;
+  R.dups = o.dups;
+  R.xi = o.xi;
+  return R;
+}
+
+// Last resort (never needed in the tests' sweep unless substepping is exhausted):
+// non-dilatant return (psi = 0 for this increment), and if even that has no
+// bracket, collapse to sigma_s = 0 and sigma_n <= b, which is always admissible.
+inline EpResult ep_fallback(const EpConst& c, double k, double ks, double en_tr, double q_tr, double xi0) {
+  EpConst c0 = c;
+  c0.tp = 0.0;
+  c0.pstar = std::numeric_limits<double>::infinity();
+  EpResult R = ep_return(c0, k, ks, en_tr, q_tr, xi0);
+  if (R.ok) {
+    if (R.kind == EpKind::Smooth) R.kind = EpKind::Fallback;
+    return R;
+  }
+  R = detail::apex_return(c, k, en_tr, q_tr, xi0);
+  R.kind = EpKind::Collapse;
+  return R;
+}
+
+}  // namespace vepd

@@ -1,0 +1,49 @@
+// vepd/timestep.h -- time-step estimates (seed section 3.2) and a hard bound.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "vepd/bond_law.h"
+#include "vepd/linear_law.h"
+
+namespace vepd {
+
+// Seed section 3.2: dt_crit = 0.2 sqrt(m/k), m the smallest particle mass, k the
+// largest spring stiffness [N/m] that particle sees.
+inline double critical_timestep(double m_min, double k_max) { return 0.2 * std::sqrt(m_min / k_max); }
+
+// Largest single spring stiffness [N/m] of a contact category as the seed counts
+// it: max(K_m^{1..N,n}, k0n) (bond) or kn (linear), times A_c / L.
+inline double max_spring_stiffness(const VepdParams& p, double L, double A_c) {
+  double k = p.E0;
+  for (const auto& a : p.arms) k = std::max(k, a.E_k);
+  return k / L * A_c;
+}
+inline double max_spring_stiffness(const LinearParams& p, double L, double A_c) { return p.E / L * A_c; }
+
+// Hard stability bound of central differences / velocity Verlet for one contact
+// treated as an undamped two-body oscillator: dt < 2/omega_max with
+//   omega_n^2 = kn / m_n,  1/m_n = 1/m_i + 1/m_j                       (normal)
+//   omega_t^2 = kt / m_t,  1/m_t = (1 + 1/c)(1/m_i + 1/m_j)            (tangential,
+//              the contact point moves by translation and rotation, I = c m R^2;
+//              c = 1/2 disc, 2/5 sphere)
+// kn, kt the instantaneous stiffnesses [N/m] (all parallel springs summed).
+// m_j <= 0 or infinite means a wall (fixed).  Necessary, not sufficient, in a
+// packing (several contacts per particle): that is what the 0.2 of the seed covers.
+inline double hard_timestep(double kn, double kt, double m_i, double m_j, double c_inertia) {
+  double inv_m = 1.0 / m_i;
+  if (m_j > 0.0 && std::isfinite(m_j)) inv_m += 1.0 / m_j;
+  const double wn2 = kn * inv_m;
+  const double wt2 = kt * (1.0 + 1.0 / c_inertia) * inv_m;
+  const double w2 = std::max(wn2, wt2);
+  return w2 > 0.0 ? 2.0 / std::sqrt(w2) : std::numeric_limits<double>::infinity();
+}
+
+// Instantaneous stiffnesses [N/m] of a bond (arms as springs in parallel with k0) and a linear contact.
+inline LinearStiffness bond_instantaneous_stiffness(const BondLaw& b, double L, double A_c) {
+  return {b.instantaneous_kn(1.0 / L) * A_c, b.instantaneous_ks(1.0 / L) * A_c};
+}
+
+}  // namespace vepd
