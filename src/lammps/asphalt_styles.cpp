@@ -9,6 +9,7 @@
 #include "version.h"
 
 #include "fix_damping_cundall.h"
+#include "pair_gran_vepd.h"
 
 #include <cstring>
 
@@ -19,6 +20,24 @@ namespace {
 template <class T> Fix *fix_creator(LAMMPS *lmp, int narg, char **arg)
 {
   return new T(lmp, narg, arg);
+}
+
+template <class T> Pair *pair_creator(LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+
+lammpsplugin_t pair_entry(const char *name, const char *info, Force::PairCreator creator)
+{
+  lammpsplugin_t p{};
+  p.version = LAMMPS_VERSION;
+  p.style = "pair";
+  p.name = name;
+  p.info = info;
+  p.author = "asphalt-dem developers";
+  p.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(creator);
+  p.handle = nullptr;
+  return p;
 }
 
 lammpsplugin_t fix_entry(const char *name, const char *info, Modify::FixCreator creator)
@@ -42,6 +61,8 @@ const std::vector<lammpsplugin_t> &asphalt_dem::styles()
   static const std::vector<lammpsplugin_t> list = {
       fix_entry("damping/cundall", "local non-viscous (Cundall) damping, seed Eqs. 1-2",
                 &fix_creator<FixDampingCundall>),
+      pair_entry("gran/vepd", "bonded viscoelastic-elastoplastic-damage granular contacts, seed Eqs. 7-23",
+                 &pair_creator<PairGranVepd>),
   };
   return list;
 }

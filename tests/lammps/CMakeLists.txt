@@ -57,3 +57,11 @@ set_tests_properties(plugin.damping_constant_force PROPERTIES LABELS "deck;plugi
 
 # our lmp runs a deck of stock styles exactly like Debian's lmp
 deck_check(lmp.parity_with_debian_lmp check_parity.py granular)
+
+# --- pair_style gran/vepd ------------------------------------------------------------
+deck_check(vepd.rate_normal check_vepd.py rate_normal)
+deck_check(vepd.rate_shear check_vepd.py rate_shear)
+deck_check(vepd.parity_granular check_vepd.py parity_granular)
+deck_error(vepd.error.timestep in.vepd_pair "ERROR: Pair gran/vepd: time step 1e-05 is above the stability bound" -var potdir ${PROJECT_SOURCE_DIR}/potentials -var dtcheck error)
+deck_check(vepd.rate_normal_3d check_vepd.py rate_normal_3d)
+deck_check(vepd.rate_shear_3d check_vepd.py rate_shear_3d)

@@ -45,7 +45,9 @@ class Run:
         shutil.copy(os.path.join(HERE, "decks", deck), self.dir)
         cmd = [] if np == 1 else mpi_prefix(args.mpiexec, np)
         cmd += shlex.split(args.lmp) + ["-in", deck, "-log", "log.lammps", "-nocite"]
-        for k, v in (variables or {}).items():
+        # decks find the project's parameter files through ${potdir}
+        variables = dict({"potdir": os.path.join(HERE, "..", "..", "potentials")}, **(variables or {}))
+        for k, v in variables.items():
             cmd += ["-var", k, str(v)]
         self.cmd = cmd
         r = subprocess.run(cmd, cwd=self.dir, capture_output=True, text=True, timeout=600)

@@ -1,0 +1,44 @@
+/* asphalt-dem: the one place that knows how LAMMPS versions differ for our styles.
+   ASPHALT_LAMMPS_VERSION (yyyymmdd) is set by cmake/LammpsHeaders.cmake from the
+   headers' version.h.  Tested: 20210929 (Debian 12).  The version numbers at which
+   newer APIs start are from the LAMMPS change logs and are checked when building
+   against newer releases (issue 9). */
+
+#ifndef ASPHALT_LMP_COMPAT_H
+#define ASPHALT_LMP_COMPAT_H
+
+#include "neighbor.h"
+#include "pair.h"
+
+#if ASPHALT_LAMMPS_VERSION < 20220324
+#include "neigh_request.h"
+#endif
+
+namespace asphalt_dem {
+
+// A half neighbour list with per-atom size cut-offs (radius_i + radius_j + skin) and
+// per-pair history (fix neigh/history), as the granular pair styles use.
+// LAMMPS 2022 replaced request() + requests[]->flags with add_request(style, flags).
+inline void request_granular_history_list(LAMMPS_NS::Pair *pair, LAMMPS_NS::Neighbor *neighbor,
+                                         int instance_me)
+{
+#if ASPHALT_LAMMPS_VERSION < 20220324
+  const int irequest = neighbor->request(pair, instance_me);
+  neighbor->requests[irequest]->size = 1;
+  neighbor->requests[irequest]->history = 1;
+#else
+  (void) instance_me;
+  neighbor->add_request(pair, LAMMPS_NS::NeighConst::REQ_SIZE | LAMMPS_NS::NeighConst::REQ_HISTORY);
+#endif
+}
+
+}    // namespace asphalt_dem
+
+// Pair::transfer_history() gained the two atom indices in LAMMPS 2023.
+#if ASPHALT_LAMMPS_VERSION < 20230208
+#define ASPHALT_TRANSFER_HISTORY_ARGS double *source, double *target
+#else
+#define ASPHALT_TRANSFER_HISTORY_ARGS double *source, double *target, int, int
+#endif
+
+#endif

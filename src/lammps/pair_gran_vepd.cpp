@@ -1,0 +1,619 @@
+/* asphalt-dem: pair_style gran/vepd.  See pair_gran_vepd.h. */
+
+#include "pair_gran_vepd.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+#include "utils.h"
+
+#include "vepd/timestep.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <fstream>
+#include <sstream>
+
+using namespace LAMMPS_NS;
+
+static const char HISTORY_ID[] = "NEIGH_HISTORY_VEPD";
+
+PairGranVepd::PairGranVepd(LAMMPS *lmp) :
+    Pair(lmp), gap_fraction(0.05), thickness(1.0), break_eps(1.0e-3), break_distance(0.0),
+    dt_check(2), size_history(0), bonds_created(0), dt_last(0.0), fix_history(nullptr), dimension(3)
+{
+  single_enable = 0;
+  no_virial_fdotr_compute = 1;
+  finitecutflag = 1;
+  restartinfo = 1;
+  nondefault_history_transfer = 1;    // the state holds scalars that must not flip sign
+  // a placeholder fix now keeps the history fix's place in the fix list (as the
+  // granular styles do); init_style() replaces it with fix neigh/history
+  modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY");
+}
+
+PairGranVepd::~PairGranVepd()
+{
+  if (!fix_history)
+    modify->delete_fix(std::string(HISTORY_ID) + "_DUMMY");
+  else
+    modify->delete_fix(HISTORY_ID);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+}
+
+void PairGranVepd::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 0;
+}
+
+/* pair_style gran/vepd keyword value ... */
+void PairGranVepd::settings(int narg, char **arg)
+{
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Pair style gran/vepd: keyword '{}' needs a value", arg[iarg]);
+    const std::string key = arg[iarg];
+    if (key == "gap") {
+      gap_fraction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (gap_fraction < 0.0)
+        error->all(FLERR, "Pair style gran/vepd: gap = {} must be >= 0 (a fraction of R_min)",
+                   gap_fraction);
+    } else if (key == "thickness") {
+      thickness = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (thickness <= 0.0)
+        error->all(FLERR, "Pair style gran/vepd: thickness = {} must be > 0", thickness);
+    } else if (key == "break/eps") {
+      break_eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (break_eps <= 0.0 || break_eps >= 1.0)
+        error->all(FLERR, "Pair style gran/vepd: break/eps = {} must be in (0,1)", break_eps);
+    } else if (key == "break/distance") {
+      if (strcmp(arg[iarg + 1], "none") == 0)
+        break_distance = 0.0;
+      else {
+        break_distance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        if (break_distance <= 0.0)
+          error->all(FLERR, "Pair style gran/vepd: break/distance = {} must be > 0 (or none)",
+                     break_distance);
+      }
+    } else if (key == "dt/check") {
+      const std::string v = arg[iarg + 1];
+      if (v == "none") dt_check = 0;
+      else if (v == "warn") dt_check = 1;
+      else if (v == "error") dt_check = 2;
+      else
+        error->all(FLERR, "Pair style gran/vepd: dt/check must be none, warn or error, not '{}'", v);
+    } else {
+      error->all(FLERR,
+                 "Pair style gran/vepd: unknown keyword '{}' (keywords: gap, thickness, "
+                 "break/eps, break/distance, dt/check)",
+                 key);
+    }
+  }
+}
+
+/* pair_coeff * * file material_1 ... material_ntypes */
+void PairGranVepd::coeff(int narg, char **arg)
+{
+  const int ntypes = atom->ntypes;
+  if (narg != 3 + ntypes)
+    error->all(FLERR,
+               "Pair coeff for gran/vepd: expected 'pair_coeff * * <file> <material for each "
+               "of the {} atom types>', got {} arguments",
+               ntypes, narg);
+  if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+    error->all(FLERR, "Pair coeff for gran/vepd must start with '* *' (one call maps every type)");
+  if (!allocated) allocate();
+
+  // rank 0 reads the file, every rank parses the same text (so every rank fails alike)
+  std::string path = utils::get_potential_file_path(arg[2]);
+  if (path.empty()) path = arg[2];
+  std::string text;
+  int ok = 1;
+  if (comm->me == 0) {
+    std::ifstream in(path);
+    if (!in) ok = 0;
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok)
+    error->all(FLERR,
+               "Pair coeff for gran/vepd: cannot open parameter file {} (give a path, or put it "
+               "in a folder named by the LAMMPS_POTENTIALS environment variable)",
+               arg[2]);
+  int len = (int) text.size();
+  MPI_Bcast(&len, 1, MPI_INT, 0, world);
+  text.resize(len);
+  MPI_Bcast(&text[0], len, MPI_CHAR, 0, world);
+
+  try {
+    params = std::make_unique<vepd::ParameterSet>(vepd::parse_parameter_text(text, path));
+  } catch (std::exception &e) {
+    error->all(FLERR, "Pair coeff for gran/vepd: {}", e.what());
+  }
+  param_path = path;
+
+  type_material.assign(ntypes + 1, "");
+  for (int i = 1; i <= ntypes; i++) {
+    type_material[i] = arg[2 + i];
+    if (!params->material(type_material[i])) {
+      std::string known;
+      for (const auto &m : params->materials()) known += " " + m.name;
+      error->all(FLERR, "Pair coeff for gran/vepd: material '{}' (atom type {}) is not in {} (it has:{})",
+                 type_material[i], i, path, known);
+    }
+  }
+  build_categories();
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) setflag[i][j] = 1;
+}
+
+// One category per unordered material pair used by the type map.
+void PairGranVepd::build_categories()
+{
+  const int ntypes = atom->ntypes;
+  dimension = domain->dimension;
+  categories.clear();
+  type2cat.assign(ntypes + 1, std::vector<int>(ntypes + 1, -1));
+  std::vector<std::pair<std::string, std::string>> names;
+  for (int i = 1; i <= ntypes; i++) {
+    for (int j = 1; j <= ntypes; j++) {
+      const auto key = vepd::ParameterSet::key(type_material[i], type_material[j]);
+      int c = -1;
+      for (int k = 0; k < (int) names.size(); k++)
+        if (names[k] == key) c = k;
+      if (c < 0) {
+        const vepd::LinearParams *lin = params->linear(key.first, key.second);
+        if (!lin)
+          error->all(FLERR, "Pair coeff for gran/vepd: {} has no 'linear {} {}' block; every "
+                     "material pair needs one (the law of unbonded and broken contacts)",
+                     param_path, key.first, key.second);
+        Category cat(*lin);
+        cat.name = key.first + "-" + key.second;
+        if (const vepd::VepdParams *vp = params->vepd(key.first, key.second)) {
+          vepd::VepdParams p = *vp;
+          p.break_eps = break_eps;
+          if (break_distance > 0.0) p.break_distance = break_distance;
+          try {
+            cat.bond = std::make_unique<vepd::BondLaw>(p, dimension, update->dt);
+          } catch (std::exception &e) {
+            error->all(FLERR, "Pair coeff for gran/vepd: {}: {}",
+                       params->where_vepd(key.first, key.second), e.what());
+          }
+          cat.law = VEPD;
+        }
+        names.push_back(key);
+        categories.push_back(std::move(cat));
+        c = (int) categories.size() - 1;
+      }
+      type2cat[i][j] = c;
+    }
+  }
+  const int nc = (int) categories.size();
+  if ((int) created.size() != nc) created.assign(nc, 0.0);
+  intact_now.assign(nc, 0.0);
+  dve_now.assign(nc, 0.0);
+  dep_now.assign(nc, 0.0);
+}
+
+void PairGranVepd::init_style()
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Pair gran/vepd requires atom_style sphere (radius, rmass, omega, torque)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair gran/vepd requires ghost atoms to store velocity: add 'comm_modify vel yes'");
+  if (domain->dimension != dimension) build_categories();
+
+  asphalt_dem::request_granular_history_list(this, neighbor, instance_me);
+
+  // history of a pair: [category + 1][bond state of the core][linear shear spring]
+  const int ns = dimension == 2 ? 1 : 3;
+  int bond_size = 0;
+  for (const auto &c : categories)
+    if (c.bond) bond_size = MAX(bond_size, c.bond->state_size());
+  const int nhist = 1 + bond_size + ns;
+  for (auto &c : categories) c.lin_offset = nhist - ns;
+
+  if (!fix_history) {
+    fix_history = dynamic_cast<FixNeighHistory *>(modify->replace_fix(
+        std::string(HISTORY_ID) + "_DUMMY",
+        fmt::format("{} all NEIGH_HISTORY {}", HISTORY_ID, nhist), 1));
+    fix_history->pair = this;
+  } else if (nhist != size_history) {
+    error->all(FLERR, "Pair gran/vepd: the parameter file changed the bond state size ({} -> {}) "
+               "after the history was created; this is not supported",
+               size_history, nhist);
+  }
+  size_history = nhist;
+
+  // largest radius per type (for the ghost cut-off in init_one)
+  const int ntypes = atom->ntypes;
+  onerad.assign(ntypes + 1, 0.0);
+  std::vector<double> local(ntypes + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++)
+    local[atom->type[i]] = MAX(local[atom->type[i]], atom->radius[i]);
+  MPI_Allreduce(local.data(), onerad.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+
+  if (update->dt != dt_last) reset_dt();
+  check_timestep();
+}
+
+double PairGranVepd::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) error->all(FLERR, "Pair gran/vepd: coefficients not set for types {} {}", i, j);
+  // the size list includes a pair while r < R_i + R_j + skin; ghosts are needed out to
+  // the largest such distance
+  const double cut = onerad[i] + onerad[j];
+  return cut > 0.0 ? cut : 0.0;
+}
+
+void PairGranVepd::reset_dt()
+{
+  for (auto &c : categories)
+    if (c.bond) c.bond->set_timestep(update->dt);
+  dt_last = update->dt;
+}
+
+// Seed section 3.2: dt_crit = 0.2 sqrt(m/k) with the smallest particle and the stiffest
+// spring it can see; above the hard bound of velocity Verlet the run is refused.
+void PairGranVepd::check_timestep()
+{
+  const double BIG = std::numeric_limits<double>::max();
+  double mmin = BIG, rmin = BIG;
+  for (int i = 0; i < atom->nlocal; i++) {
+    mmin = MIN(mmin, atom->rmass[i]);
+    rmin = MIN(rmin, atom->radius[i]);
+  }
+  double in[2] = {mmin, rmin}, out[2];
+  MPI_Allreduce(in, out, 2, MPI_DOUBLE, MPI_MIN, world);
+  mmin = out[0];
+  rmin = out[1];
+  if (mmin >= BIG || rmin <= 0.0) return;
+
+  // two smallest particles in contact: L = 2 r, A_c from r (the largest k per area)
+  const double L = 2.0 * rmin;
+  const double Ac = dimension == 2 ? vepd::contact_area_2d(rmin, thickness) : vepd::contact_area_3d(rmin);
+  double kmax = 0.0, kn = 0.0, kt = 0.0;
+  for (const auto &c : categories) {
+    kmax = MAX(kmax, vepd::max_spring_stiffness(c.linear.params(), L, Ac));
+    const auto ls = c.linear.stiffness(L, Ac);
+    kn = MAX(kn, ls.kn);
+    kt = MAX(kt, ls.kt);
+    if (c.bond) {
+      kmax = MAX(kmax, vepd::max_spring_stiffness(c.bond->params(), L, Ac));
+      const auto bs = vepd::bond_instantaneous_stiffness(*c.bond, L, Ac);
+      kn = MAX(kn, bs.kn);
+      kt = MAX(kt, bs.kt);
+    }
+  }
+  const double dtc = vepd::critical_timestep(mmin, kmax);
+  const double dth = vepd::hard_timestep(kn, kt, mmin, mmin, dimension == 2 ? 0.5 : 0.4);
+  const double dt = update->dt;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair gran/vepd: time step {:.6g}; seed estimate 0.2 sqrt(m/k) = {:.6g} "
+                   "(m = {:.6g}, k = {:.6g}); stability bound {:.6g}\n",
+                   dt, dtc, mmin, kmax, dth);
+  if (dt_check == 0) return;
+  if (dt > dth && dt_check == 2)
+    error->all(FLERR,
+               "Pair gran/vepd: time step {:.6g} is above the stability bound {:.6g} of the "
+               "stiffest contact (smallest particle m = {:.6g}): set timestep {:.6g} or less "
+               "(the seed's rule gives {:.6g}), or 'dt/check warn' to run anyway",
+               dt, dth, mmin, 0.5 * dth, dtc);
+  if (dt > dtc && comm->me == 0)
+    error->warning(FLERR, "Pair gran/vepd: time step {:.6g} is above the seed's critical estimate "
+                   "0.2 sqrt(m/k) = {:.6g}", dt, dtc);
+}
+
+void PairGranVepd::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  if (update->dt != dt_last) reset_dt();
+  const bool history_update = !update->setupflag;
+  const bool create = !bonds_created;
+  if (dimension == 2)
+    eval<2>(history_update, create);
+  else
+    eval<3>(history_update, create);
+  if (create) {
+    bonds_created = 1;
+    std::vector<double> sum(created.size());
+    MPI_Allreduce(intact_now.data(), sum.data(), (int) sum.size(), MPI_DOUBLE, MPI_SUM, world);
+    created = sum;
+  }
+}
+
+template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
+{
+  constexpr int NS = (DIM == 2) ? 1 : 3;
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double **omega = atom->omega, **torque = atom->torque;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double dt = update->dt;
+
+  int *const ilist = list->ilist;
+  int *const numneigh = list->numneigh;
+  int **const firstneigh = list->firstneigh;
+  int **const firsttouch = fix_history->firstflag;
+  double **const firsthistory = fix_history->firstvalue;
+
+  for (auto &c : intact_now) c = 0.0;
+  for (auto &c : dve_now) c = 0.0;
+  for (auto &c : dep_now) c = 0.0;
+
+  vepd::BondOutput bo;
+  vepd::LinearOutput lo;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double radi = radius[i];
+    int *const touch = firsttouch[i];
+    double *const allhistory = firsthistory[i];
+    const int *const jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const double radj = radius[j];
+      const int icat = type2cat[itype][jtype];
+      Category &cat = categories[icat];
+      double *const hist = &allhistory[size_history * jj];
+      double *const st = hist + 1;    // the core's bond state
+
+      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1];
+      const double delz = (DIM == 3) ? x[i][2] - x[j][2] : 0.0;
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      const double radsum = radi + radj;
+      const double rmin = MIN(radi, radj);
+
+      // a pair counts once: on its rank when local, by the smaller tag across ranks
+      const bool owner = newton_pair || j < nlocal || tag[i] < tag[j];
+
+      if (create && cat.law == VEPD) {
+        // bonds are made at the first run, stress-free, within the gap tolerance
+        const double r = sqrt(rsq);
+        if (r - radsum <= gap_fraction * rmin) {
+          hist[0] = icat + 1;
+          cat.bond->init_bond(st, r);
+        }
+      }
+
+      const bool bonded = (cat.law == VEPD) && vepd::BondLaw::intact(st);
+      if (!bonded && rsq >= radsum * radsum) {
+        // apart and not bonded: nothing acts, the history (a broken bond's too) is dropped
+        touch[jj] = 0;
+        for (int k = 0; k < size_history; k++) hist[k] = 0.0;
+        continue;
+      }
+      touch[jj] = 1;
+      hist[0] = icat + 1;
+
+      const double r = sqrt(rsq), rinv = 1.0 / r;
+      const double n[3] = {delx * rinv, dely * rinv, delz * rinv};
+      const double overlap = radsum - r;
+
+      // relative velocity of the contact point of i w.r.t. j, tangential part
+      const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+      const double vnnr = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+      const double wr[3] = {radi * omega[i][0] + radj * omega[j][0],
+                            radi * omega[i][1] + radj * omega[j][1],
+                            radi * omega[i][2] + radj * omega[j][2]};
+      double dus[3] = {0.0, 0.0, 0.0};
+      if (history_update) {
+        const double vtr[3] = {vr[0] - n[0] * vnnr - (wr[1] * n[2] - wr[2] * n[1]),
+                               vr[1] - n[1] * vnnr - (wr[2] * n[0] - wr[0] * n[2]),
+                               vr[2] - n[2] * vnnr - (wr[0] * n[1] - wr[1] * n[0])};
+        if (DIM == 2)
+          dus[0] = (-n[1] * vtr[0] + n[0] * vtr[1]) * dt;    // along t = (-n_y, n_x)
+        else
+          for (int k = 0; k < 3; k++) dus[k] = vtr[k] * dt;
+      }
+
+      const double Ac = (DIM == 2) ? vepd::contact_area_2d(rmin, thickness) : vepd::contact_area_3d(rmin);
+      double fn = 0.0, fs[3] = {0.0, 0.0, 0.0};    // force on i: fn n + fs
+
+      bool linear = !bonded;
+      if (bonded) {
+        const double invL = 1.0 / radsum;    // Eq. 22, L = R_i + R_j
+        if (DIM == 3 && history_update) cat.bond->rotate_shear(st, n);
+        if (history_update) {
+          const double dun = (r - st[vepd::Layout::RREF]) - vepd::BondLaw::u_n(st);
+          cat.bond->update(st, invL, dun, dus, bo, &stats);
+        } else {
+          cat.bond->evaluate(st, invL, bo);
+        }
+        if (bo.broken) {
+          linear = overlap > 0.0;    // from now on the linear law, on overlap only
+          if (!linear) {
+            touch[jj] = 0;
+            for (int k = 0; k < size_history; k++) hist[k] = 0.0;
+            continue;
+          }
+          for (int k = 0; k < 3; k++) dus[k] = 0.0;    // the shear spring starts at zero
+        } else {
+          // Eq. 21: F = sigma A_c; tension positive pulls i towards j
+          fn = -Ac * bo.sig_n;
+          if (DIM == 2) {
+            fs[0] = Ac * bo.sig_s[0] * n[1];
+            fs[1] = -Ac * bo.sig_s[0] * n[0];
+          } else
+            for (int k = 0; k < 3; k++) fs[k] = -Ac * bo.sig_s[k];
+          if (owner) {
+            intact_now[icat] += 1.0;
+            if (bo.d_ve > 0.0) dve_now[icat] += 1.0;
+            if (bo.d_ep > 0.0) dep_now[icat] += 1.0;
+          }
+          // the neighbour list keeps a pair while its gap is below the skin: a bond
+          // that opens further would be lost at the next rebuild, so stop instead
+          if (-overlap > 0.9 * neighbor->skin)
+            error->one(FLERR,
+                       "Pair gran/vepd: the intact bond of atoms {} and {} has opened to a "
+                       "gap of {:.6g} (neighbor skin {:.6g}); it would drop out of the "
+                       "neighbour list: increase the skin or set 'break/distance' below {:.6g}",
+                       tag[i], tag[j], -overlap, neighbor->skin, 0.9 * neighbor->skin - gap_fraction * rmin);
+        }
+      }
+      if (linear) {
+        const auto k = cat.linear.stiffness(radsum, Ac);
+        cat.linear.update<NS>(hist + cat.lin_offset, k, overlap, dus, n, lo);
+        fn = lo.Fn;
+        if (DIM == 2) {
+          fs[0] = -lo.Fs[0] * n[1];
+          fs[1] = lo.Fs[0] * n[0];
+        } else
+          for (int k2 = 0; k2 < 3; k2++) fs[k2] = lo.Fs[k2];
+      }
+
+      const double fx = n[0] * fn + fs[0], fy = n[1] * fn + fs[1], fz = n[2] * fn + fs[2];
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+      const double tor[3] = {n[1] * fs[2] - n[2] * fs[1], n[2] * fs[0] - n[0] * fs[2],
+                             n[0] * fs[1] - n[1] * fs[0]};
+      const double di = radi - 0.5 * overlap;    // lever arm to the contact point
+      torque[i][0] -= di * tor[0];
+      torque[i][1] -= di * tor[1];
+      torque[i][2] -= di * tor[2];
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        const double dj = radj - 0.5 * overlap;
+        torque[j][0] -= dj * tor[0];
+        torque[j][1] -= dj * tor[1];
+        torque[j][2] -= dj * tor[2];
+      }
+      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
+    }
+  }
+}
+
+// The history of pair (i,j) seen from j: scalars unchanged; in 3D the shear vectors
+// (global axes) flip sign.  In 2D the shear scalar is along t = (-n_y, n_x), and both
+// the displacement and t flip, so it is unchanged too.
+void PairGranVepd::transfer_history(ASPHALT_TRANSFER_HISTORY_ARGS)
+{
+  const int n = size_history;
+  for (int k = 0; k < n; k++) target[k] = source[k];
+  if (dimension == 2) return;
+  for (int k = n - 3; k < n; k++) target[k] = -source[k];    // linear shear spring
+  const int icat = (int) source[0] - 1;
+  if (icat < 0 || icat >= (int) categories.size() || !categories[icat].bond) return;
+  const vepd::Layout &lay = categories[icat].bond->layout();
+  const double *st = source + 1;
+  double *tt = target + 1;
+  for (int k = 0; k < 3; k++) tt[vepd::Layout::ES + k] = -st[vepd::Layout::ES + k];
+  for (int a = 0; a < lay.narms; a++)
+    for (int k = 1; k <= 3; k++) tt[lay.arm(a) + k] = -st[lay.arm(a) + k];
+}
+
+void PairGranVepd::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+}
+
+void PairGranVepd::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+}
+
+void PairGranVepd::write_restart_settings(FILE *fp)
+{
+  const int nc = (int) created.size();
+  fwrite(&gap_fraction, sizeof(double), 1, fp);
+  fwrite(&thickness, sizeof(double), 1, fp);
+  fwrite(&break_eps, sizeof(double), 1, fp);
+  fwrite(&break_distance, sizeof(double), 1, fp);
+  fwrite(&dt_check, sizeof(int), 1, fp);
+  fwrite(&bonds_created, sizeof(int), 1, fp);
+  fwrite(&nc, sizeof(int), 1, fp);
+  if (nc) fwrite(created.data(), sizeof(double), nc, fp);
+}
+
+void PairGranVepd::read_restart_settings(FILE *fp)
+{
+  int nc = 0;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &gap_fraction, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &thickness, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &break_eps, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &break_distance, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &dt_check, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &bonds_created, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &nc, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&gap_fraction, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&thickness, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&break_eps, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&break_distance, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&dt_check, 1, MPI_INT, 0, world);
+  MPI_Bcast(&bonds_created, 1, MPI_INT, 0, world);
+  MPI_Bcast(&nc, 1, MPI_INT, 0, world);
+  created.assign(nc, 0.0);
+  if (nc) {
+    if (comm->me == 0) utils::sfread(FLERR, created.data(), sizeof(double), nc, fp, nullptr, error);
+    MPI_Bcast(created.data(), nc, MPI_DOUBLE, 0, world);
+  }
+}
+
+// Per category: intact, broken, damaged (D_ve > 0), damaged (D_ep > 0), created; then
+// the same five summed over the categories.
+std::vector<double> PairGranVepd::global_counts()
+{
+  const int nc = (int) categories.size();
+  std::vector<double> local(3 * nc), sum(3 * nc);
+  for (int c = 0; c < nc; c++) {
+    local[3 * c] = intact_now[c];
+    local[3 * c + 1] = dve_now[c];
+    local[3 * c + 2] = dep_now[c];
+  }
+  MPI_Allreduce(local.data(), sum.data(), 3 * nc, MPI_DOUBLE, MPI_SUM, world);
+  std::vector<double> out(NCOUNT * (nc + 1), 0.0);
+  for (int c = 0; c < nc; c++) {
+    // bonds never form again, so every bond made and no longer intact has broken
+    const double vals[NCOUNT] = {sum[3 * c], created[c] - sum[3 * c], sum[3 * c + 1],
+                                 sum[3 * c + 2], created[c]};
+    for (int k = 0; k < NCOUNT; k++) {
+      out[NCOUNT * c + k] = vals[k];
+      out[NCOUNT * nc + k] += vals[k];
+    }
+  }
+  return out;
+}
+
+void *PairGranVepd::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (strcmp(name, "gran/vepd") == 0) return (void *) this;
+  return nullptr;
+}
+
+double PairGranVepd::memory_usage()
+{
+  return 0.0;
+}

@@ -1,0 +1,94 @@
+/* asphalt-dem: pair_style gran/vepd -- bonded granular contacts of asphalt concrete.
+   A thin adapter: the physics is the LAMMPS-free core in src/vepd (seed Eqs. 7-23);
+   this class owns the neighbour list, the per-pair history (fix neigh/history), the
+   bond bookkeeping and the outputs.  See docs/commands/pair_gran_vepd.md. */
+
+#ifndef ASPHALT_PAIR_GRAN_VEPD_H
+#define ASPHALT_PAIR_GRAN_VEPD_H
+
+#include "lmp_compat.h"
+#include "pair.h"
+
+#include "vepd/bond_law.h"
+#include "vepd/linear_law.h"
+#include "vepd/param_file.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairGranVepd : public Pair {
+ public:
+  PairGranVepd(class LAMMPS *);
+  ~PairGranVepd() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void reset_dt() override;
+  void transfer_history(ASPHALT_TRANSFER_HISTORY_ARGS) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  // ---- for the computes (compute vepd/bonds, vepd/atom, vepd/local)
+  enum { LINEAR = 0, VEPD = 1 };
+  struct Category {
+    std::string name;    // "matA-matB"
+    int law = LINEAR;    // LINEAR: linear law only; VEPD: bonded when created
+    vepd::LinearLaw linear;
+    std::unique_ptr<vepd::BondLaw> bond;
+    int lin_offset = 0;  // history slot of the linear law's shear spring
+    explicit Category(const vepd::LinearParams &p) : linear(p) {}
+  };
+  // counts per category, global (summed over ranks on demand)
+  enum { INTACT = 0, BROKEN, DAMAGED_VE, DAMAGED_EP, CREATED, NCOUNT };
+  int ncategories() const { return (int) categories.size(); }
+  const std::string &category_name(int c) const { return categories[c].name; }
+  std::vector<double> global_counts();    // NCOUNT values per category, then the totals
+  const vepd::Stats &local_stats() const { return stats; }
+
+ protected:
+  // settings (pair_style keywords)
+  double gap_fraction;      // bond if surface gap <= gap_fraction * R_min
+  double thickness;         // 2D out-of-plane thickness t (A_c = 2 R_min t, Eq. 21)
+  double break_eps;         // broken when D >= 1 - eps
+  double break_distance;    // broken when u_n > this (m); <= 0: none
+  int dt_check;             // 0 none, 1 warn, 2 error above the hard bound
+
+  int size_history;          // doubles of history per pair
+
+  // coefficients
+  std::string param_path;
+  std::unique_ptr<vepd::ParameterSet> params;
+  std::vector<std::string> type_material;    // 1..ntypes
+  std::vector<Category> categories;
+  std::vector<std::vector<int>> type2cat;    // [itype][jtype]
+  std::vector<double> onerad;                // largest radius per type
+
+  // bonds
+  int bonds_created;                 // 1 once the first run made the bonds (restart)
+  std::vector<double> created;       // bonds made, per category (restart)
+  std::vector<double> intact_now, dve_now, dep_now;    // this rank, last step
+  vepd::Stats stats;
+  double dt_last;
+
+  class FixNeighHistory *fix_history;
+  int dimension;
+
+  void allocate();
+  void build_categories();
+  void check_timestep();
+  template <int DIM> void eval(bool history_update, bool create);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

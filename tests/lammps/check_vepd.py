@@ -1,0 +1,99 @@
+"""Deck tests of pair_style gran/vepd against the closed forms of the contact law."""
+
+import math
+import os
+
+import lmptest
+
+# AC10 mastic-mastic, Table 2 (typed here independently of the parameter file)
+E_KM = (80.0e6, 8.0e6, 0.16e6)      # Pa
+E_CM = (0.4e6, 4.0e6, 40.0e6)       # Pa s
+VE_RATIO = 2.4
+E0, K_RATIO = 16e3, 2.4
+R = 1.0e-3                          # both disks
+L = 2 * R                           # Eq. 22
+A_C = 2 * R * 1.0                   # Eq. 21, 2D, unit thickness
+
+
+def sigma_rate(t, rate, shear):
+    """Arms + elastic EP spring under a constant displacement rate (below yield and
+    below the VE damage thresholds)."""
+    s = 0.0
+    for ek, ec in zip(E_KM, E_CM):
+        k = ek / L / (VE_RATIO if shear else 1.0)
+        tau = ec / ek
+        s += k * tau * rate * (1.0 - math.exp(-t / tau))
+    k0 = E0 / L / (K_RATIO if shear else 1.0)
+    return s + k0 * rate * t
+
+
+def area(dim):
+    return A_C if dim == 2 else math.pi * R * R    # Eq. 21
+
+
+def rate_normal(args, c, dim=2):
+    rate = 1.0e-5
+    r = lmptest.Run(args, "in.vepd_pair", variables={"mode": "n", "rate": rate, "dim": dim}).require_ok()
+    d = r.table("pair.dat")
+    c.true("rows", len(d["t"]) == 21)
+    for t, fx1, fy1 in zip(d["t"], d["fx1"], d["fy1"]):
+        # compression: atom 2 approaches, atom 1 is pushed in -x
+        want = -area(dim) * sigma_rate(t, rate, False)
+        c.close(f"normal force on atom 1 at t={t:g}", fx1, want, rtol=1e-6, atol=1e-12)
+        c.close(f"no shear force at t={t:g}", fy1, 0.0, atol=1e-12)
+    c.true("the bond carries a force", abs(d["fx1"][-1]) > 1e-3)
+    r.cleanup()
+
+
+def rate_shear(args, c, dim=2):
+    rate = 1.0e-6
+    r = lmptest.Run(args, "in.vepd_pair", variables={"mode": "s", "rate": rate, "dim": dim}).require_ok()
+    d = r.table("pair.dat")
+    for t, fx1, fy1, tz1 in zip(d["t"], d["fx1"], d["fy1"], d["tz1"]):
+        # atom 2 moves in +y: the shear force drags atom 1 along +y
+        want = area(dim) * sigma_rate(t, rate, True)
+        c.close(f"shear force on atom 1 at t={t:g}", fy1, want, rtol=1e-5, atol=1e-12)
+        # torque about z on atom 1 from a +y force at the contact point (+R along x): R F_y
+        c.close(f"torque on atom 1 at t={t:g}", tz1, R * fy1, rtol=1e-5, atol=1e-15)
+    c.true("the bond carries a shear force", d["fy1"][-1] > 1e-5)
+    r.cleanup()
+
+
+def read_dump(path):
+    with open(path) as f:
+        lines = f.read().splitlines()
+    i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    cols = lines[i].split()[2:]
+    return cols, [[float(x) for x in l.split()] for l in lines[i + 1:] if l.strip()]
+
+
+def parity_granular(args, c):
+    pfile = os.path.join(lmptest.HERE, "param_files", "linear_only.vepd")
+    ours = lmptest.Run(args, "in.vepd_parity", variables={"style": "vepd", "pfile": pfile}).require_ok()
+    ref = lmptest.Run(args, "in.vepd_parity", variables={"style": "granular"}).require_ok()
+    cols, a = read_dump(ours.path("parity.dump"))
+    _, b = read_dump(ref.path("parity.dump"))
+    c.true(f"same atoms ({len(a)})", len(a) == len(b) and len(a) > 300)
+    scale = {k: max(abs(r[j]) for r in b) for j, k in enumerate(cols)}
+    worst = {}
+    for ra, rb in zip(a, b):
+        for j, k in enumerate(cols):
+            worst[k] = max(worst.get(k, 0.0), abs(ra[j] - rb[j]))
+    for k in ("x", "y", "vx", "vy", "fx", "fy", "tqz", "omegaz"):
+        c.true(f"{k}: max difference {worst[k]:.3g} within 1e-8 of its scale {scale[k]:.3g}",
+               worst[k] <= 1e-8 * scale[k])
+    c.true("the packing is loaded (forces)", scale["fy"] > 0.0)
+    c.true("friction acts (torques)", scale["tqz"] > 0.0)
+    ours.cleanup()
+    ref.cleanup()
+
+
+CASES = {"rate_normal": rate_normal, "rate_shear": rate_shear,
+         "rate_normal_3d": lambda a, c: rate_normal(a, c, 3),
+         "rate_shear_3d": lambda a, c: rate_shear(a, c, 3), "parity_granular": parity_granular}
+
+if __name__ == "__main__":
+    args = lmptest.parse_args()
+    c = lmptest.Checker(f"vepd.{args.case}")
+    CASES[args.case](args, c)
+    c.finish()
