@@ -10,6 +10,7 @@
 
 #include "fix_damping_cundall.h"
 #include "pair_gran_vepd.h"
+#include "compute_vepd_bonds.h"
 
 #include <cstring>
 
@@ -22,35 +23,48 @@ template <class T> Fix *fix_creator(LAMMPS *lmp, int narg, char **arg)
   return new T(lmp, narg, arg);
 }
 
+template <class T> Compute *compute_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
+
 template <class T> Pair *pair_creator(LAMMPS *lmp)
 {
   return new T(lmp);
 }
 
-lammpsplugin_t pair_entry(const char *name, const char *info, Force::PairCreator creator)
+lammpsplugin_t style_entry(const char *style, const char *name, const char *info)
 {
   lammpsplugin_t p{};
   p.version = LAMMPS_VERSION;
-  p.style = "pair";
+  p.style = style;
   p.name = name;
   p.info = info;
   p.author = "asphalt-dem developers";
-  p.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(creator);
   p.handle = nullptr;
+  return p;
+}
+
+lammpsplugin_t pair_entry(const char *name, const char *info, Force::PairCreator creator)
+{
+  lammpsplugin_t p = style_entry("pair", name, info);
+  // the plugin ABI stores creators type-erased; register_style() casts back
+  p.creator.v1 = reinterpret_cast<lammpsplugin_factory1 *>(creator);
+  return p;
+}
+
+
+lammpsplugin_t compute_entry(const char *name, const char *info, Modify::ComputeCreator creator)
+{
+  lammpsplugin_t p = style_entry("compute", name, info);
+  p.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(creator);
   return p;
 }
 
 lammpsplugin_t fix_entry(const char *name, const char *info, Modify::FixCreator creator)
 {
-  lammpsplugin_t p{};
-  p.version = LAMMPS_VERSION;
-  p.style = "fix";
-  p.name = name;
-  p.info = info;
-  p.author = "asphalt-dem developers";
-  // the plugin ABI stores creators type-erased; register_style() casts back
+  lammpsplugin_t p = style_entry("fix", name, info);
   p.creator.v2 = reinterpret_cast<lammpsplugin_factory2 *>(creator);
-  p.handle = nullptr;
   return p;
 }
 
@@ -63,6 +77,8 @@ const std::vector<lammpsplugin_t> &asphalt_dem::styles()
                 &fix_creator<FixDampingCundall>),
       pair_entry("gran/vepd", "bonded viscoelastic-elastoplastic-damage granular contacts, seed Eqs. 7-23",
                  &pair_creator<PairGranVepd>),
+      compute_entry("vepd/bonds", "bond counts of pair gran/vepd per contact category",
+                    &compute_creator<ComputeVepdBonds>),
   };
   return list;
 }

@@ -88,7 +88,65 @@ def parity_granular(args, c):
     ref.cleanup()
 
 
-CASES = {"rate_normal": rate_normal, "rate_shear": rate_shear,
+def thermo(stdout):
+    rows, on = [], False
+    for line in stdout.splitlines():
+        if line.lstrip().startswith("Step "):
+            on = True
+            continue
+        if on and line.startswith("Loop time"):
+            on = False
+        elif on:
+            rows.append([float(x) for x in line.split()])
+    return rows
+
+
+def compare_state(c, what, ref, other, pos_tol=1e-12, rel_tol=1e-6):
+    cols, a = ref
+    _, b = other
+    c.true(f"{what}: same atoms", len(a) == len(b) and len(a) > 100)
+    for j, k in enumerate(cols):
+        if k == "id":
+            continue
+        diff = max(abs(x[j] - y[j]) for x, y in zip(a, b))
+        scale = max(abs(x[j]) for x in a)
+        tol = pos_tol if k in ("x", "y") else rel_tol * scale
+        c.true(f"{what}: {k} differs by {diff:.3g} (tolerance {tol:.3g})", diff <= tol)
+
+
+def bonded_runs(args, c):
+    """The same bonded packing: serial, 2 ranks, newton on/off; runs split in two; and
+    continued from a restart file.  Bond counts equal, states equal within round-off."""
+    ref = lmptest.Run(args, "in.vepd_mpi").require_ok()
+    tref = thermo(ref.stdout)
+    made, broken = tref[-1][5], tref[-1][3]    # c_bonds[20], c_bonds[17]: totals
+    c.true(f"bonds were made ({made:g}) and some broke ({broken:g})", made > 300 and broken > 0)
+    state = read_dump(ref.path("final.dump"))
+    runs = {
+        "np 2, newton on": lmptest.Run(args, "in.vepd_mpi", np=2),
+        "np 1, newton off": lmptest.Run(args, "in.vepd_mpi", variables={"newton": "off"}),
+        "np 2, newton off": lmptest.Run(args, "in.vepd_mpi", np=2, variables={"newton": "off"}),
+        "run 1000 + run 1000": lmptest.Run(args, "in.vepd_mpi", variables={"phase": "split"}),
+    }
+    for what, r in runs.items():
+        r.require_ok()
+        t = thermo(r.stdout)
+        counts = lambda rows: {row[0]: row[2:] for row in rows}
+        c.true(f"{what}: bond counts equal the serial run's", counts(t) == counts(tref))
+        compare_state(c, what, state, read_dump(r.path("final.dump")))
+        r.cleanup()
+    # restart: write at step 1000, continue in a new lmp from the file
+    w = lmptest.Run(args, "in.vepd_mpi", variables={"phase": "write"}).require_ok()
+    cont = lmptest.Run(args, "in.vepd_restart", workdir=w.dir).require_ok()
+    t = thermo(cont.stdout)
+    c.true("restart: the bond counts continue", [row[2:] for row in t if row[0] in (1500, 2000)]
+           == [row[2:] for row in tref if row[0] in (1500, 2000)])
+    compare_state(c, "restart", state, read_dump(cont.path("final.dump")))
+    cont.cleanup()
+    ref.cleanup()
+
+
+CASES = {"bonded_runs": bonded_runs, "rate_normal": rate_normal, "rate_shear": rate_shear,
          "rate_normal_3d": lambda a, c: rate_normal(a, c, 3),
          "rate_shear_3d": lambda a, c: rate_shear(a, c, 3), "parity_granular": parity_granular}
 

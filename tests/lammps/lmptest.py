@@ -42,6 +42,7 @@ class Run:
     def __init__(self, args, deck, np=1, variables=None, workdir=None):
         self.args = args
         self.dir = workdir or tempfile.mkdtemp(prefix="asphalt-deck-")
+        os.makedirs(self.dir, exist_ok=True)
         shutil.copy(os.path.join(HERE, "decks", deck), self.dir)
         cmd = [] if np == 1 else mpi_prefix(args.mpiexec, np)
         cmd += shlex.split(args.lmp) + ["-in", deck, "-log", "log.lammps", "-nocite"]

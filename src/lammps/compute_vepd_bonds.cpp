@@ -1,0 +1,48 @@
+/* asphalt-dem: compute vepd/bonds.  See docs/commands/pair_gran_vepd.md (Outputs). */
+
+#include "compute_vepd_bonds.h"
+
+#include "error.h"
+#include "force.h"
+#include "pair.h"
+#include "pair_gran_vepd.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+ComputeVepdBonds::ComputeVepdBonds(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), pair(nullptr)
+{
+  if (narg != 3) error->all(FLERR, "Illegal compute vepd/bonds command: it takes no arguments");
+  int dim = 0;
+  pair = force->pair ? static_cast<PairGranVepd *>(force->pair->extract("gran/vepd", dim)) : nullptr;
+  if (!pair)
+    error->all(FLERR, "Compute vepd/bonds needs pair_style gran/vepd with its pair_coeff defined first");
+  vector_flag = 1;
+  extvector = 0;
+  size_vector = PairGranVepd::NCOUNT * (pair->ncategories() + 1);
+  vector = new double[size_vector];
+  for (int k = 0; k < size_vector; k++) vector[k] = 0.0;
+}
+
+ComputeVepdBonds::~ComputeVepdBonds()
+{
+  delete[] vector;
+}
+
+void ComputeVepdBonds::init()
+{
+  int dim = 0;
+  pair = force->pair ? static_cast<PairGranVepd *>(force->pair->extract("gran/vepd", dim)) : nullptr;
+  if (!pair) error->all(FLERR, "Compute vepd/bonds needs pair_style gran/vepd");
+  if (PairGranVepd::NCOUNT * (pair->ncategories() + 1) != size_vector)
+    error->all(FLERR, "Compute vepd/bonds: the contact categories changed; define the compute again");
+}
+
+// The counts are those of the last force evaluation.
+void ComputeVepdBonds::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  const std::vector<double> c = pair->global_counts();
+  for (int k = 0; k < size_vector; k++) vector[k] = c[k];
+}
