@@ -196,6 +196,7 @@ void ep_advance(const EpConst& c, double k, double ks, int maxdepth, double& en,
     acc.iters += R.iters;
     acc.nonconv = true;
   }
+  if (!R.converged) acc.nonconv = true;  // a bracketed solve that ran out of iterations counts too
   acc.returns += 1;
   if (R.kind == EpKind::Apex) acc.apex += 1;
   const double sc = (q_tr > 0.0) ? R.q / q_tr : 0.0;

@@ -227,3 +227,36 @@ TEST(Breakage, DamageAndDistanceRules) {
 }
 
 }  // namespace
+
+// A return whose bracketed solve runs out of iterations is counted as non-converged
+// (review finding: only the fallback path used to be counted).
+TEST(EpReturnCounters, IterationLimitIsCounted) {
+  vepd::VepdParams p;
+  p.arms = {};
+  p.T = 0.0;
+  p.E0 = 16e3;
+  p.sigma0t = p.C0 = 100.0;
+  p.uc_n = p.uc_s = 1e-3;
+  p.ep_max_iter = 10;  // the smallest allowed: too few for large increments
+  vepd::BondLaw law(p, 2, 1e-4);
+  vepd::Stats st_few, st_many;
+  std::vector<double> s(law.state_size());
+  vepd::BondOutput o;
+  const double invL = 1.0 / 2e-3;
+  for (int k = 0; k < 200; ++k) {
+    law.init_bond(s.data(), 2e-3);
+    const double dus = 1e-5 * (1 + k % 13), dun = -2e-6 * (k % 7);
+    law.update(s.data(), invL, dun, &dus, o, &st_few);
+  }
+  EXPECT_GT(st_few.plastic_returns, 0u);
+  EXPECT_GT(st_few.nonconverged, 0u);
+  p.ep_max_iter = 200;  // the default converges on the same paths
+  vepd::BondLaw law2(p, 2, 1e-4);
+  for (int k = 0; k < 200; ++k) {
+    law2.init_bond(s.data(), 2e-3);
+    const double dus = 1e-5 * (1 + k % 13), dun = -2e-6 * (k % 7);
+    law2.update(s.data(), invL, dun, &dus, o, &st_many);
+  }
+  EXPECT_GT(st_many.plastic_returns, 0u);
+  EXPECT_EQ(st_many.nonconverged, 0u);
+}
