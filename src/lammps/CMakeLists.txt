@@ -5,6 +5,7 @@ add_library(asphalt_styles OBJECT
   asphalt_styles.cpp
   fix_damping_cundall.cpp
   pair_gran_vepd.cpp
+  compute_vepd_atom.cpp
   compute_vepd_bonds.cpp
 )
 target_include_directories(asphalt_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

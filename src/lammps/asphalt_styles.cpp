@@ -10,6 +10,7 @@
 
 #include "fix_damping_cundall.h"
 #include "pair_gran_vepd.h"
+#include "compute_vepd_atom.h"
 #include "compute_vepd_bonds.h"
 
 #include <cstring>
@@ -79,6 +80,8 @@ const std::vector<lammpsplugin_t> &asphalt_dem::styles()
                  &pair_creator<PairGranVepd>),
       compute_entry("vepd/bonds", "bond counts of pair gran/vepd per contact category",
                     &compute_creator<ComputeVepdBonds>),
+      compute_entry("vepd/atom", "per-atom bond counts and largest damages of pair gran/vepd",
+                    &compute_creator<ComputeVepdAtom>),
   };
   return list;
 }

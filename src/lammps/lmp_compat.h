@@ -7,6 +7,7 @@
 #ifndef ASPHALT_LMP_COMPAT_H
 #define ASPHALT_LMP_COMPAT_H
 
+#include "comm.h"
 #include "neighbor.h"
 #include "pair.h"
 
@@ -29,6 +30,17 @@ inline void request_granular_history_list(LAMMPS_NS::Pair *pair, LAMMPS_NS::Neig
 #else
   (void) instance_me;
   neighbor->add_request(pair, LAMMPS_NS::NeighConst::REQ_SIZE | LAMMPS_NS::NeighConst::REQ_HISTORY);
+#endif
+}
+
+// Sum (or combine) ghost-atom values of a pair style into their owners
+// (pack_reverse_comm / unpack_reverse_comm).  Renamed in LAMMPS 2022.
+inline void reverse_comm_pair(LAMMPS_NS::Comm *comm, LAMMPS_NS::Pair *pair)
+{
+#if ASPHALT_LAMMPS_VERSION < 20220324
+  comm->reverse_comm_pair(pair);
+#else
+  comm->reverse_comm(pair);
 #endif
 }
 

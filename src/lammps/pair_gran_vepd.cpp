@@ -26,16 +26,22 @@
 using namespace LAMMPS_NS;
 
 static const char HISTORY_ID[] = "NEIGH_HISTORY_VEPD";
+static const char BROKEN_ID[] = "VEPD_BROKEN";
 
 PairGranVepd::PairGranVepd(LAMMPS *lmp) :
     Pair(lmp), gap_fraction(0.05), thickness(1.0), break_eps(1.0e-3), break_distance(0.0),
-    dt_check(2), size_history(0), bonds_created(0), dt_last(0.0), fix_history(nullptr), dimension(3)
+    dt_check(2), size_history(0), bonds_created(0), dt_last(0.0), fix_history(nullptr),
+    fix_broken(nullptr), index_broken(-1), nmax_tally(0), tally(nullptr),
+    dimension(3)
 {
   single_enable = 0;
   no_virial_fdotr_compute = 1;
   finitecutflag = 1;
   restartinfo = 1;
   nondefault_history_transfer = 1;    // the state holds scalars that must not flip sign
+  // a bond acts across a gap: fix neigh/history must keep the history of pairs that are
+  // not touching when the list is rebuilt (by default it keeps only touching ones)
+  beyond_contact = 1;
   // a placeholder fix now keeps the history fix's place in the fix list (as the
   // granular styles do); init_style() replaces it with fix neigh/history
   modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY");
@@ -47,6 +53,7 @@ PairGranVepd::~PairGranVepd()
     modify->delete_fix(std::string(HISTORY_ID) + "_DUMMY");
   else
     modify->delete_fix(HISTORY_ID);
+  memory->destroy(tally);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -244,6 +251,19 @@ void PairGranVepd::init_style()
   }
   size_history = nhist;
 
+  // bonds broken per atom: a per-atom vector of fix property/atom, so that it moves
+  // with the atoms and goes into restart files
+  const int ibroken = modify->find_fix(BROKEN_ID);
+  if (ibroken < 0)
+    fix_broken = modify->add_fix(fmt::format("{} all property/atom d_vepd_nbroken", BROKEN_ID));
+  else
+    fix_broken = modify->fix[ibroken];
+  int flag = 0, cols = 0;
+  index_broken = atom->find_custom("vepd_nbroken", flag, cols);
+  if (index_broken < 0 || flag != 1)
+    error->all(FLERR, "Pair gran/vepd: per-atom vector vepd_nbroken is missing or not a double");
+  comm_reverse = NATOM;
+
   // largest radius per type (for the ghost cut-off in init_one)
   const int ntypes = atom->ntypes;
   onerad.assign(ntypes + 1, 0.0);
@@ -364,6 +384,16 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
   for (auto &c : dve_now) c = 0.0;
   for (auto &c : dep_now) c = 0.0;
 
+  const int nall = nlocal + atom->nghost;
+  if (atom->nmax > nmax_tally) {
+    memory->destroy(tally);
+    nmax_tally = atom->nmax;
+    memory->create(tally, nmax_tally, (int) NATOM, "pair:tally");
+  }
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < NATOM; k++) tally[i][k] = 0.0;
+  const bool jtally = newton_pair;    // newton off: each rank tallies its own atoms
+
   vepd::BondOutput bo;
   vepd::LinearOutput lo;
 
@@ -447,6 +477,10 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
         } else {
           cat.bond->evaluate(st, invL, bo);
         }
+        if (bo.just_broken) {
+          tally[i][A_BROKEN] += 1.0;
+          if (jtally || j < nlocal) tally[j][A_BROKEN] += 1.0;
+        }
         if (bo.broken) {
           linear = overlap > 0.0;    // from now on the linear law, on overlap only
           if (!linear) {
@@ -463,6 +497,14 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
             fs[1] = -Ac * bo.sig_s[0] * n[0];
           } else
             for (int k = 0; k < 3; k++) fs[k] = -Ac * bo.sig_s[k];
+          tally[i][A_INTACT] += 1.0;
+          tally[i][A_DVE] = MAX(tally[i][A_DVE], bo.d_ve);
+          tally[i][A_DEP] = MAX(tally[i][A_DEP], bo.d_ep);
+          if (jtally || j < nlocal) {
+            tally[j][A_INTACT] += 1.0;
+            tally[j][A_DVE] = MAX(tally[j][A_DVE], bo.d_ve);
+            tally[j][A_DEP] = MAX(tally[j][A_DEP], bo.d_ep);
+          }
           if (owner) {
             intact_now[icat] += 1.0;
             if (bo.d_ve > 0.0) dve_now[icat] += 1.0;
@@ -511,6 +553,40 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
       if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
     }
   }
+
+  if (newton_pair) asphalt_dem::reverse_comm_pair(comm, this);
+  double *nbroken = atom->dvector[index_broken];
+  for (int i = 0; i < nlocal; i++) nbroken[i] += tally[i][A_BROKEN];
+}
+
+int PairGranVepd::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < NATOM; k++) buf[m++] = tally[i][k];
+  return m;
+}
+
+void PairGranVepd::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int ii = 0; ii < n; ii++) {
+    double *t = tally[list[ii]];
+    // (MAX is a macro: no side effects in its arguments)
+    const double intact = buf[m], broken = buf[m + 1], dve = buf[m + 2], dep = buf[m + 3];
+    m += NATOM;
+    t[A_INTACT] += intact;
+    t[A_BROKEN] += broken;
+    t[A_DVE] = MAX(t[A_DVE], dve);
+    t[A_DEP] = MAX(t[A_DEP], dep);
+  }
+}
+
+double PairGranVepd::atom_value(int i, int which) const
+{
+  if (which == A_BROKEN) return atom->dvector[index_broken][i];
+  if (!tally || i >= nmax_tally) return 0.0;
+  return tally[i][which];
 }
 
 // The history of pair (i,j) seen from j: scalars unchanged; in 3D the shear vectors

@@ -36,6 +36,8 @@ class PairGranVepd : public Pair {
   void reset_dt() override;
   void transfer_history(ASPHALT_TRANSFER_HISTORY_ARGS) override;
   void *extract(const char *, int &) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
   // ---- for the computes (compute vepd/bonds, vepd/atom, vepd/local)
@@ -54,6 +56,10 @@ class PairGranVepd : public Pair {
   const std::string &category_name(int c) const { return categories[c].name; }
   std::vector<double> global_counts();    // NCOUNT values per category, then the totals
   const vepd::Stats &local_stats() const { return stats; }
+  // per atom (local atoms, last force evaluation): intact bonds, bonds broken so far,
+  // largest D_ve and D_ep among its intact bonds
+  enum { A_INTACT = 0, A_BROKEN, A_DVE, A_DEP, NATOM };
+  double atom_value(int i, int which) const;
 
  protected:
   // settings (pair_style keywords)
@@ -81,6 +87,10 @@ class PairGranVepd : public Pair {
   double dt_last;
 
   class FixNeighHistory *fix_history;
+  class Fix *fix_broken;       // fix property/atom holding d_vepd_nbroken (restart, migration)
+  int index_broken;            // its index in atom->dvector
+  int nmax_tally;
+  double **tally;              // [nmax][NATOM] with A_BROKEN = breaks in this step
   int dimension;
 
   void allocate();

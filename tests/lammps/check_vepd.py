@@ -62,7 +62,7 @@ def rate_shear(args, c, dim=2):
 def read_dump(path):
     with open(path) as f:
         lines = f.read().splitlines()
-    i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    i = max(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))    # last frame
     cols = lines[i].split()[2:]
     return cols, [[float(x) for x in l.split()] for l in lines[i + 1:] if l.strip()]
 
@@ -122,11 +122,19 @@ def bonded_runs(args, c):
     made, broken = tref[-1][5], tref[-1][3]    # c_bonds[20], c_bonds[17]: totals
     c.true(f"bonds were made ({made:g}) and some broke ({broken:g})", made > 300 and broken > 0)
     state = read_dump(ref.path("final.dump"))
+    cols, rows = state
+    per_atom = {k: sum(r[cols.index(k)] for r in rows) for k in ("c_va[1]", "c_va[2]")}
+    c.close("per atom: intact bonds sum to twice the intact total", per_atom["c_va[1]"], 2 * tref[-1][2])
+    c.close("per atom: broken bonds sum to twice the broken total", per_atom["c_va[2]"], 2 * broken)
+    dep = [r[cols.index("c_va[4]")] for r in rows]
+    c.true("per atom: largest D_ep in [0, 1) and some damage", 0 < max(dep) < 1 and min(dep) >= 0)
     runs = {
         "np 2, newton on": lmptest.Run(args, "in.vepd_mpi", np=2),
         "np 1, newton off": lmptest.Run(args, "in.vepd_mpi", variables={"newton": "off"}),
         "np 2, newton off": lmptest.Run(args, "in.vepd_mpi", np=2, variables={"newton": "off"}),
         "run 1000 + run 1000": lmptest.Run(args, "in.vepd_mpi", variables={"phase": "split"}),
+        # a rebuild every step: bonds (non-touching pairs) keep their history
+        "rebuild every step": lmptest.Run(args, "in.vepd_mpi", variables={"check": "no"}),
     }
     for what, r in runs.items():
         r.require_ok()
