@@ -30,7 +30,7 @@ static const char BROKEN_ID[] = "VEPD_BROKEN";
 
 PairGranVepd::PairGranVepd(LAMMPS *lmp) :
     Pair(lmp), gap_fraction(0.05), thickness(1.0), break_eps(1.0e-3), break_distance(0.0),
-    dt_check(2), size_history(0), bonds_created(0), dt_last(0.0), fix_history(nullptr),
+    dt_check(2), softening_check(1), size_history(0), bonds_created(0), dt_last(0.0), fix_history(nullptr),
     fix_broken(nullptr), index_broken(-1), nmax_tally(0), tally(nullptr),
     dimension(3)
 {
@@ -99,6 +99,13 @@ void PairGranVepd::settings(int narg, char **arg)
           error->all(FLERR, "Pair style gran/vepd: break/distance = {} must be > 0 (or none)",
                      break_distance);
       }
+    } else if (key == "softening/check") {
+      const std::string v = arg[iarg + 1];
+      if (v == "none") softening_check = 0;
+      else if (v == "warn") softening_check = 1;
+      else if (v == "error") softening_check = 2;
+      else
+        error->all(FLERR, "Pair style gran/vepd: softening/check must be none, warn or error, not '{}'", v);
     } else if (key == "dt/check") {
       const std::string v = arg[iarg + 1];
       if (v == "none") dt_check = 0;
@@ -109,7 +116,7 @@ void PairGranVepd::settings(int narg, char **arg)
     } else {
       error->all(FLERR,
                  "Pair style gran/vepd: unknown keyword '{}' (keywords: gap, thickness, "
-                 "break/eps, break/distance, dt/check)",
+                 "break/eps, break/distance, dt/check, softening/check)",
                  key);
     }
   }
@@ -274,6 +281,31 @@ void PairGranVepd::init_style()
 
   if (update->dt != dt_last) reset_dt();
   check_timestep();
+  check_softening();
+}
+
+// A softening displacement below the yield displacement makes the EP branch snap back
+// (vepd::check_softening).  The rule depends on L = R_i + R_j: test the largest L of
+// each bonded category.  The seed's own AC10 set fails it, hence a warning by default.
+void PairGranVepd::check_softening()
+{
+  if (softening_check == 0 || comm->me != 0) return;
+  const int ntypes = atom->ntypes;
+  std::vector<double> Lmax(categories.size(), 0.0);
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i; j <= ntypes; j++) {
+      const int c = type2cat[i][j];
+      if (categories[c].bond) Lmax[c] = MAX(Lmax[c], onerad[i] + onerad[j]);
+    }
+  for (int c = 0; c < (int) categories.size(); c++) {
+    if (!categories[c].bond || Lmax[c] <= 0.0) continue;
+    const vepd::SofteningCheck chk = categories[c].bond->check_softening(Lmax[c]);
+    if (chk.message.empty()) continue;
+    const std::string msg = fmt::format("Pair gran/vepd: bonds {} ({}): {}", categories[c].name,
+                                        param_path, chk.message);
+    if (softening_check == 2) error->one(FLERR, msg + "(set 'softening/check warn' to run anyway)");
+    error->warning(FLERR, msg);
+  }
 }
 
 double PairGranVepd::init_one(int i, int j)
@@ -516,8 +548,11 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
             error->one(FLERR,
                        "Pair gran/vepd: the intact bond of atoms {} and {} has opened to a "
                        "gap of {:.6g} (neighbor skin {:.6g}); it would drop out of the "
-                       "neighbour list: increase the skin or set 'break/distance' below {:.6g}",
-                       tag[i], tag[j], -overlap, neighbor->skin, 0.9 * neighbor->skin - gap_fraction * rmin);
+                       "neighbour list: increase the skin (neighbor command) to {:.6g} or more, "
+                       "or set 'break/distance' (the stretch r - r_ref at which a bond breaks) "
+                       "below 0.9 skin minus the bonds' initial gaps (this one: {:.6g})",
+                       tag[i], tag[j], -overlap, neighbor->skin, -2.0 * overlap,
+                       st[vepd::Layout::RREF] - radsum);
         }
       }
       if (linear) {
@@ -626,6 +661,7 @@ void PairGranVepd::write_restart_settings(FILE *fp)
   fwrite(&break_eps, sizeof(double), 1, fp);
   fwrite(&break_distance, sizeof(double), 1, fp);
   fwrite(&dt_check, sizeof(int), 1, fp);
+  fwrite(&softening_check, sizeof(int), 1, fp);
   fwrite(&bonds_created, sizeof(int), 1, fp);
   fwrite(&nc, sizeof(int), 1, fp);
   if (nc) fwrite(created.data(), sizeof(double), nc, fp);
@@ -640,6 +676,7 @@ void PairGranVepd::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &break_eps, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &break_distance, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &dt_check, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &softening_check, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &bonds_created, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &nc, sizeof(int), 1, fp, nullptr, error);
   }
@@ -648,6 +685,7 @@ void PairGranVepd::read_restart_settings(FILE *fp)
   MPI_Bcast(&break_eps, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&break_distance, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&dt_check, 1, MPI_INT, 0, world);
+  MPI_Bcast(&softening_check, 1, MPI_INT, 0, world);
   MPI_Bcast(&bonds_created, 1, MPI_INT, 0, world);
   MPI_Bcast(&nc, 1, MPI_INT, 0, world);
   created.assign(nc, 0.0);

@@ -68,6 +68,7 @@ class PairGranVepd : public Pair {
   double break_eps;         // broken when D >= 1 - eps
   double break_distance;    // broken when u_n > this (m); <= 0: none
   int dt_check;             // 0 none, 1 warn, 2 error above the hard bound
+  int softening_check;      // 0 none, 1 warn, 2 error: u_c below the yield displacement
 
   int size_history;          // doubles of history per pair
 
@@ -96,6 +97,7 @@ class PairGranVepd : public Pair {
   void allocate();
   void build_categories();
   void check_timestep();
+  void check_softening();
   template <int DIM> void eval(bool history_update, bool create);
 };
 
