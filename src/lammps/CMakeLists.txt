@@ -7,6 +7,7 @@ add_library(asphalt_styles OBJECT
   pair_gran_vepd.cpp
   compute_vepd_atom.cpp
   compute_vepd_bonds.cpp
+  compute_vepd_local.cpp
 )
 target_include_directories(asphalt_styles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(asphalt_styles PUBLIC lammps_headers)

@@ -12,6 +12,7 @@
 #include "pair_gran_vepd.h"
 #include "compute_vepd_atom.h"
 #include "compute_vepd_bonds.h"
+#include "compute_vepd_local.h"
 
 #include <cstring>
 
@@ -82,6 +83,8 @@ const std::vector<lammpsplugin_t> &asphalt_dem::styles()
                     &compute_creator<ComputeVepdBonds>),
       compute_entry("vepd/atom", "per-atom bond counts and largest damages of pair gran/vepd",
                     &compute_creator<ComputeVepdAtom>),
+      compute_entry("vepd/local", "one row per contact of pair gran/vepd: ids, forces, damage",
+                    &compute_creator<ComputeVepdLocal>),
   };
   return list;
 }

@@ -28,13 +28,40 @@ using namespace LAMMPS_NS;
 static const char HISTORY_ID[] = "NEIGH_HISTORY_VEPD";
 static const char BROKEN_ID[] = "VEPD_BROKEN";
 
+// Eq. 21: F = sigma A_c.  Force on i = fn n + fs; tension positive pulls i towards j;
+// in 2D the shear stress is a scalar along t = (-n_y, n_x).
+static inline void bond_force(int dim, double Ac, const vepd::BondOutput &bo, const double n[3],
+                              double &fn, double fs[3])
+{
+  fn = -Ac * bo.sig_n;
+  if (dim == 2) {
+    fs[0] = Ac * bo.sig_s[0] * n[1];
+    fs[1] = -Ac * bo.sig_s[0] * n[0];
+    fs[2] = 0.0;
+  } else
+    for (int k = 0; k < 3; k++) fs[k] = -Ac * bo.sig_s[k];
+}
+
+// The linear law's tangential force (2D: a scalar along t) as a vector.
+static inline void linear_shear(int dim, const double Fs[3], const double n[3], double fs[3])
+{
+  if (dim == 2) {
+    fs[0] = -Fs[0] * n[1];
+    fs[1] = Fs[0] * n[0];
+    fs[2] = 0.0;
+  } else
+    for (int k = 0; k < 3; k++) fs[k] = Fs[k];
+}
+
 PairGranVepd::PairGranVepd(LAMMPS *lmp) :
     Pair(lmp), gap_fraction(0.05), thickness(1.0), break_eps(1.0e-3), break_distance(0.0),
     dt_check(2), softening_check(1), size_history(0), bonds_created(0), dt_last(0.0), fix_history(nullptr),
     fix_broken(nullptr), index_broken(-1), nmax_tally(0), tally(nullptr),
     dimension(3)
 {
-  single_enable = 0;
+  single_enable = 1;
+  single_extra = 10;
+  svector = new double[single_extra];
   no_virial_fdotr_compute = 1;
   finitecutflag = 1;
   restartinfo = 1;
@@ -54,6 +81,7 @@ PairGranVepd::~PairGranVepd()
   else
     modify->delete_fix(HISTORY_ID);
   memory->destroy(tally);
+  delete[] svector;
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -522,13 +550,7 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
           }
           for (int k = 0; k < 3; k++) dus[k] = 0.0;    // the shear spring starts at zero
         } else {
-          // Eq. 21: F = sigma A_c; tension positive pulls i towards j
-          fn = -Ac * bo.sig_n;
-          if (DIM == 2) {
-            fs[0] = Ac * bo.sig_s[0] * n[1];
-            fs[1] = -Ac * bo.sig_s[0] * n[0];
-          } else
-            for (int k = 0; k < 3; k++) fs[k] = -Ac * bo.sig_s[k];
+          bond_force(DIM, Ac, bo, n, fn, fs);
           tally[i][A_INTACT] += 1.0;
           tally[i][A_DVE] = MAX(tally[i][A_DVE], bo.d_ve);
           tally[i][A_DEP] = MAX(tally[i][A_DEP], bo.d_ep);
@@ -559,11 +581,7 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
         const auto k = cat.linear.stiffness(radsum, Ac);
         cat.linear.update<NS>(hist + cat.lin_offset, k, overlap, dus, n, lo);
         fn = lo.Fn;
-        if (DIM == 2) {
-          fs[0] = -lo.Fs[0] * n[1];
-          fs[1] = lo.Fs[0] * n[0];
-        } else
-          for (int k2 = 0; k2 < 3; k2++) fs[k2] = lo.Fs[k2];
+        linear_shear(DIM, lo.Fs, n, fs);
       }
 
       const double fx = n[0] * fn + fs[0], fy = n[1] * fn + fs[1], fz = n[2] * fn + fs[2];
@@ -718,6 +736,85 @@ std::vector<double> PairGranVepd::global_counts()
     }
   }
   return out;
+}
+
+// The contact of local atom i and neighbour j (jj-th in i's list) as it stands, computed
+// from the stored state without advancing it.  False if they neither touch nor are bonded.
+bool PairGranVepd::contact_info(int i, int j, const double *hist, ContactInfo &c) const
+{
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int icat = type2cat[atom->type[i]][atom->type[j]];
+  const Category &cat = categories[icat];
+  const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], dimension == 3 ? x[i][2] - x[j][2] : 0.0};
+  const double r = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+  const double radsum = radius[i] + radius[j], rmin = MIN(radius[i], radius[j]);
+  const double overlap = radsum - r;
+  c = ContactInfo();
+  c.category = icat;
+  for (int k = 0; k < 3; k++) c.n[k] = del[k] / r;
+  const double Ac = dimension == 2 ? vepd::contact_area_2d(rmin, thickness) : vepd::contact_area_3d(rmin);
+  const double *st = hist + 1;
+  if (cat.law == VEPD && vepd::BondLaw::intact(st)) {
+    vepd::BondOutput bo;
+    cat.bond->evaluate(st, 1.0 / radsum, bo);
+    bond_force(dimension, Ac, bo, c.n, c.fn, c.fs);
+    c.bonded = 1;
+    c.d_ve = bo.d_ve;
+    c.d_ep = bo.d_ep;
+    c.up_n = vepd::BondLaw::u_p_n(st);
+    c.kappa_s = st[vepd::Layout::KAPS];
+  } else if (overlap > 0.0) {
+    const auto k = cat.linear.stiffness(radsum, Ac);
+    const int ns = dimension == 2 ? 1 : 3;
+    double Fs[3] = {0.0, 0.0, 0.0};
+    for (int q = 0; q < ns; q++) Fs[q] = -k.kt * hist[cat.lin_offset + q];
+    c.fn = k.kn * overlap;
+    linear_shear(dimension, Fs, c.n, c.fs);
+  } else
+    return false;
+  c.fs_mag = sqrt(c.fs[0] * c.fs[0] + c.fs[1] * c.fs[1] + c.fs[2] * c.fs[2]);
+  return true;
+}
+
+// For compute pair/local: fforce = normal force / r (force on i = del fforce + shear);
+// svector (p1..p10): bonded, normal force (> 0 compression), |shear force|, shear force
+// x, y, z on i, D_ve, D_ep, plastic normal displacement, accumulated plastic shear.
+double PairGranVepd::single(int i, int j, int /*itype*/, int /*jtype*/, double rsq,
+                            double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  fforce = 0.0;
+  for (int k = 0; k < single_extra; k++) svector[k] = 0.0;
+  if (!list || !fix_history || !fix_history->firstvalue) return 0.0;
+  // the pair is stored in i's list, or (j local) in j's
+  int a = i, b = j;
+  const double *hist = nullptr;
+  for (int pass = 0; pass < 2 && !hist; pass++) {
+    if (pass == 1) {
+      if (j >= atom->nlocal) break;
+      a = j;
+      b = i;
+    }
+    const int *jlist = list->firstneigh[a];
+    for (int jj = 0; jj < list->numneigh[a]; jj++)
+      if ((jlist[jj] & NEIGHMASK) == b) {
+        hist = &fix_history->firstvalue[a][size_history * jj];
+        break;
+      }
+  }
+  ContactInfo c;
+  if (!hist || !contact_info(a, b, hist, c)) return 0.0;
+  const double sign = (a == i) ? 1.0 : -1.0;    // shear force on i
+  fforce = c.fn / sqrt(rsq);
+  svector[0] = c.bonded;
+  svector[1] = c.fn;
+  svector[2] = c.fs_mag;
+  for (int k = 0; k < 3; k++) svector[3 + k] = sign * c.fs[k];
+  svector[6] = c.d_ve;
+  svector[7] = c.d_ep;
+  svector[8] = c.up_n;
+  svector[9] = c.kappa_s;
+  return 0.0;
 }
 
 void *PairGranVepd::extract(const char *name, int &dim)

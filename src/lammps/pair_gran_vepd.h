@@ -25,6 +25,7 @@ class PairGranVepd : public Pair {
   ~PairGranVepd() override;
 
   void compute(int, int) override;
+  double single(int, int, int, int, double, double, double, double &) override;
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
@@ -60,6 +61,20 @@ class PairGranVepd : public Pair {
   // largest D_ve and D_ep among its intact bonds
   enum { A_INTACT = 0, A_BROKEN, A_DVE, A_DEP, NATOM };
   double atom_value(int i, int which) const;
+  // one contact, from the stored state (for compute vepd/local)
+  struct ContactInfo {
+    int category = 0, bonded = 0;
+    double n[3] = {0.0, 0.0, 0.0};
+    double fn = 0.0;                  // normal force on i along n: > 0 compression, < 0 tension
+    double fs[3] = {0.0, 0.0, 0.0};   // shear force on i
+    double fs_mag = 0.0;
+    double d_ve = 0.0, d_ep = 0.0;    // damages (intact bonds)
+    double up_n = 0.0, kappa_s = 0.0; // plastic normal displacement, accumulated plastic shear
+  };
+  bool contact_info(int i, int j, const double *hist, ContactInfo &c) const;
+  class NeighList *neighbor_list() const { return list; }
+  class FixNeighHistory *history_fix() const { return fix_history; }
+  int history_size() const { return size_history; }
 
  protected:
   // settings (pair_style keywords)

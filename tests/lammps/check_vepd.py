@@ -31,6 +31,13 @@ def area(dim):
     return A_C if dim == 2 else math.pi * R * R    # Eq. 21
 
 
+def last_local(run):
+    with open(run.path("local.dump")) as f:
+        lines = f.read().splitlines()
+    i = max(k for k, l in enumerate(lines) if l.startswith("ITEM: ENTRIES"))
+    return [float(x) for x in lines[i + 1].split()]
+
+
 def rate_normal(args, c, dim=2):
     rate = 1.0e-5
     r = lmptest.Run(args, "in.vepd_pair", variables={"mode": "n", "rate": rate, "dim": dim}).require_ok()
@@ -42,6 +49,9 @@ def rate_normal(args, c, dim=2):
         c.close(f"normal force on atom 1 at t={t:g}", fx1, want, rtol=1e-6, atol=1e-12)
         c.close(f"no shear force at t={t:g}", fy1, 0.0, atol=1e-12)
     c.true("the bond carries a force", abs(d["fx1"][-1]) > 1e-3)
+    row = last_local(r)
+    c.true("vepd/local: one bonded contact of atoms 1 and 2", sorted(row[:2]) == [1, 2] and row[2] == 1)
+    c.close("vepd/local: normal force (compression > 0)", row[3], -d["fx1"][-1], rtol=1e-12)
     r.cleanup()
 
 
@@ -56,6 +66,8 @@ def rate_shear(args, c, dim=2):
         # torque about z on atom 1 from a +y force at the contact point (+R along x): R F_y
         c.close(f"torque on atom 1 at t={t:g}", tz1, R * fy1, rtol=1e-5, atol=1e-15)
     c.true("the bond carries a shear force", d["fy1"][-1] > 1e-5)
+    row = last_local(r)
+    c.close("vepd/local: shear force magnitude", row[4], abs(d["fy1"][-1]), rtol=1e-6)
     r.cleanup()
 
 
@@ -128,6 +140,36 @@ def bonded_runs(args, c):
     c.close("per atom: broken bonds sum to twice the broken total", per_atom["c_va[2]"], 2 * broken)
     dep = [r[cols.index("c_va[4]")] for r in rows]
     c.true("per atom: largest D_ep in [0, 1) and some damage", 0 < max(dep) < 1 and min(dep) >= 0)
+    # per contact (compute vepd/local): bonded rows = intact bonds, D_ep > 0 rows = damaged
+    def local_rows(run):
+        with open(run.path("local.dump")) as f:
+            lines = f.read().splitlines()
+        i = max(k for k, l in enumerate(lines) if l.startswith("ITEM: ENTRIES"))
+        rows = [[float(x) for x in l.split()] for l in lines[i + 1:] if l.strip()]
+        return {(min(r[0], r[1]), max(r[0], r[1])): r for r in rows}
+    loc = local_rows(ref)
+    bonded = [r for r in loc.values() if r[3] == 1]
+    c.close("local: bonded rows = intact bonds", len(bonded), tref[-1][2])
+    c.close("local: rows with D_ep > 0 = damaged (EP) bonds", sum(1 for r in bonded if r[7] > 0), tref[-1][4])
+    c.true("local: linear contacts carry no tension", all(r[4] >= 0 for r in loc.values() if r[3] == 0))
+    c.true("local: some bonds in tension", any(r[4] < 0 for r in bonded))
+    # compute pair/local through single(): the same forces as compute vepd/local
+    with open(ref.path("pairlocal.dump")) as f:
+        lines = f.read().splitlines()
+    i = max(k for k, l in enumerate(lines) if l.startswith("ITEM: ENTRIES"))
+    prow = [[float(x) for x in l.split()] for l in lines[i + 1:] if l.strip()]
+    matched = 0
+    for r in prow:
+        key = (min(r[0], r[1]), max(r[0], r[1]))
+        if r[2] == 1 or r[3] != 0:
+            v = loc.get(key)
+            c.true(f"pair/local {key} is a contact in vepd/local", v is not None)
+            if v is not None:
+                matched += 1
+                c.close(f"pair/local {key}: bonded flag", r[2], v[3])
+                c.close(f"pair/local {key}: normal force", r[3], v[4], rtol=1e-12, atol=1e-15)
+                c.close(f"pair/local {key}: shear force", r[4], v[5], rtol=1e-12, atol=1e-15)
+    c.true(f"pair/local matched most bonds ({matched} of {len(bonded)})", matched >= 0.9 * len(bonded))
     runs = {
         "np 2, newton on": lmptest.Run(args, "in.vepd_mpi", np=2),
         "np 1, newton off": lmptest.Run(args, "in.vepd_mpi", variables={"newton": "off"}),
@@ -142,6 +184,11 @@ def bonded_runs(args, c):
         counts = lambda rows: {row[0]: row[2:] for row in rows}
         c.true(f"{what}: bond counts equal the serial run's", counts(t) == counts(tref))
         compare_state(c, what, state, read_dump(r.path("final.dump")))
+        other = local_rows(r)
+        c.true(f"{what}: the same contacts in compute vepd/local", set(other) == set(loc))
+        worst = max((abs(other[k][4] - loc[k][4]) for k in loc if k in other), default=0.0)
+        scale = max(abs(v[4]) for v in loc.values())
+        c.true(f"{what}: local normal forces agree ({worst:.3g} of {scale:.3g})", worst <= 1e-6 * scale)
         r.cleanup()
     # restart: write at step 1000, continue in a new lmp from the file
     w = lmptest.Run(args, "in.vepd_mpi", variables={"phase": "write"}).require_ok()
