@@ -308,6 +308,13 @@ void PairGranVepd::init_style()
   MPI_Allreduce(local.data(), onerad.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
 
   if (update->dt != dt_last) reset_dt();
+  if (comm->me == 0) {
+    std::string msg = "pair gran/vepd: contact categories (compute vepd/bonds order):";
+    for (int c = 0; c < (int) categories.size(); c++)
+      msg += fmt::format(" {} {} ({})", c + 1, categories[c].name,
+                         categories[c].bond ? "bonded" : "linear");
+    utils::logmesg(lmp, msg + "\n");
+  }
   check_timestep();
   check_softening();
 }

@@ -133,6 +133,10 @@ def bonded_runs(args, c):
     tref = thermo(ref.stdout)
     made, broken = tref[-1][5], tref[-1][3]    # c_bonds[20], c_bonds[17]: totals
     c.true(f"bonds were made ({made:g}) and some broke ({broken:g})", made > 300 and broken > 0)
+    c.true("the log names the categories in order",
+           "contact categories (compute vepd/bonds order): 1 mastic-mastic (bonded) "
+           "2 aggregate-mastic (bonded) 3 aggregate-aggregate (linear)" in ref.stdout)
+    c.close("aggregate-aggregate makes no bonds", tref[-1][7] if len(tref[-1]) > 7 else 0.0, 0.0)
     state = read_dump(ref.path("final.dump"))
     cols, rows = state
     per_atom = {k: sum(r[cols.index(k)] for r in rows) for k in ("c_va[1]", "c_va[2]")}
