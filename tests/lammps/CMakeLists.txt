@@ -82,3 +82,5 @@ deck_error(vepd.error.softening in.vepd_error "ERROR on proc 0: Pair gran/vepd: 
 deck_error(vepd.error.dt_check_value in.vepd_error "ERROR: Pair style gran/vepd: dt/check must be none, warn or error, not 'maybe'" ${VEPD_ERR} -var case 13)
 deck_error(vepd.error.break_eps in.vepd_error "ERROR: Pair style gran/vepd: break/eps = 2 must be in \\(0,1\\)" ${VEPD_ERR} -var case 14)
 deck_error(vepd.error.thickness in.vepd_error "ERROR: Pair style gran/vepd: thickness = 0 must be > 0" ${VEPD_ERR} -var case 15)
+deck_check(vepd.tension_softening check_vepd.py tension_softening)
+deck_check(vepd.ramp_relaxation check_vepd.py ramp_relaxation)

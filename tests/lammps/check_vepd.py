@@ -205,7 +205,55 @@ def bonded_runs(args, c):
     ref.cleanup()
 
 
-CASES = {"bonded_runs": bonded_runs, "rate_normal": rate_normal, "rate_shear": rate_shear,
+def tension_softening(args, c):
+    """EP part alone (no arms): elastic to the tensile strength, then softening on the
+    apex, sigma = sigma0t exp(-(u - u_y)/u_c) (Eqs. 12, 14, 18), then breakage at
+    D_ep = 1 - eps; afterwards the disks are apart and nothing acts."""
+    rate, sig0t, uc, eps = 1.0e-3, 100.0, 1.5e-5, 1.0e-3
+    k0 = E0 / L
+    uy = sig0t / k0
+    pfile = os.path.join(lmptest.HERE, "param_files", "ep_only.vepd")
+    r = lmptest.Run(args, "in.vepd_pair", variables={"mode": "t", "rate": rate, "pfile": pfile,
+                                                      "every": 100}).require_ok()
+    d, b = r.table("pair.dat"), r.table("bonds.dat")
+    ubreak = uy + uc * math.log(1.0 / eps)
+    n_soft = n_after = 0
+    for t, fx1, intact, broken in zip(d["t"], d["fx1"], b["intact"], b["broken"]):
+        u = rate * t
+        if u < ubreak - 2 * rate * 1e-5:
+            want = A_C * (k0 * u if u <= uy else sig0t * math.exp(-(u - uy) / uc))
+            n_soft += u > uy
+            c.close(f"tension force at u={u:.4g}", fx1, want, rtol=1e-9, atol=1e-15)
+            c.true(f"intact at u={u:.4g}", intact == 1 and broken == 0)
+        elif u > ubreak + 2 * rate * 1e-5:
+            n_after += 1
+            c.close(f"no force after breakage, u={u:.4g}", fx1, 0.0, atol=0.0)
+            c.true(f"broken at u={u:.4g}", intact == 0 and broken == 1)
+    c.true(f"samples on the softening branch ({n_soft}) and after breakage ({n_after})",
+           n_soft > 50 and n_after > 10)
+    r.cleanup()
+
+
+def ramp_relaxation(args, c):
+    """Compression ramp to u0 = v t1, then held: every arm relaxes from its ramp stress,
+    sigma(t) = sum K_i tau_i v e^{-t/tau_i} (e^{t1/tau_i} - 1) + k0 v t1 (t >= t1)."""
+    rate, t1 = 1.0e-5, 1.0e-3
+    r = lmptest.Run(args, "in.vepd_pair", variables={"mode": "r", "rate": -rate, "t1": t1}).require_ok()
+    d = r.table("pair.dat")
+    checked = 0
+    for t, fx1 in zip(d["t"], d["fx1"]):
+        if t < t1:
+            continue
+        s = sum(ek / L * (ec / ek) * rate * math.exp(-t / (ec / ek)) * (math.exp(t1 / (ec / ek)) - 1.0)
+                for ek, ec in zip(E_KM, E_CM)) + E0 / L * rate * t1
+        c.close(f"relaxing force at t={t:g}", fx1, -A_C * s, rtol=1e-6)
+        checked += 1
+    c.true("the force relaxes (first arm gone)", abs(d["fx1"][-1]) < 0.6 * abs(d["fx1"][1]))
+    c.true(f"samples while held ({checked})", checked >= 19)
+    r.cleanup()
+
+
+CASES = {"tension_softening": tension_softening, "ramp_relaxation": ramp_relaxation, "bonded_runs": bonded_runs, "rate_normal": rate_normal, "rate_shear": rate_shear,
          "rate_normal_3d": lambda a, c: rate_normal(a, c, 3),
          "rate_shear_3d": lambda a, c: rate_shear(a, c, 3), "parity_granular": parity_granular}
 
