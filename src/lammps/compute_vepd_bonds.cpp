@@ -20,7 +20,7 @@ ComputeVepdBonds::ComputeVepdBonds(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Compute vepd/bonds needs pair_style gran/vepd with its pair_coeff defined first");
   vector_flag = 1;
   extvector = 0;
-  size_vector = PairGranVepd::NCOUNT * (pair->ncategories() + 1);
+  size_vector = PairGranVepd::NCOUNT * (pair->ncategories() + 1) + PairGranVepd::NSTATS;
   vector = new double[size_vector];
   for (int k = 0; k < size_vector; k++) vector[k] = 0.0;
 }
@@ -35,7 +35,7 @@ void ComputeVepdBonds::init()
   int dim = 0;
   pair = force->pair ? static_cast<PairGranVepd *>(force->pair->extract("gran/vepd", dim)) : nullptr;
   if (!pair) error->all(FLERR, "Compute vepd/bonds needs pair_style gran/vepd");
-  if (PairGranVepd::NCOUNT * (pair->ncategories() + 1) != size_vector)
+  if (PairGranVepd::NCOUNT * (pair->ncategories() + 1) + PairGranVepd::NSTATS != size_vector)
     error->all(FLERR, "Compute vepd/bonds: the contact categories changed; define the compute again");
 }
 
@@ -44,5 +44,8 @@ void ComputeVepdBonds::compute_vector()
 {
   invoked_vector = update->ntimestep;
   const std::vector<double> c = pair->global_counts();
-  for (int k = 0; k < size_vector; k++) vector[k] = c[k];
+  const std::vector<double> s = pair->global_stats();
+  const int nc = (int) c.size();
+  for (int k = 0; k < nc; k++) vector[k] = c[k];
+  for (int k = 0; k < PairGranVepd::NSTATS; k++) vector[nc + k] = s[k];
 }

@@ -824,6 +824,16 @@ double PairGranVepd::single(int i, int j, int /*itype*/, int /*jtype*/, double r
   return 0.0;
 }
 
+std::vector<double> PairGranVepd::global_stats()
+{
+  const double local[NSTATS] = {(double) stats.updates, (double) stats.plastic_returns,
+                                (double) stats.ep_iterations, (double) stats.substeps,
+                                (double) stats.nonconverged, (double) stats.ve_damage_solves};
+  std::vector<double> sum(NSTATS);
+  MPI_Allreduce(local, sum.data(), NSTATS, MPI_DOUBLE, MPI_SUM, world);
+  return sum;
+}
+
 void *PairGranVepd::extract(const char *name, int &dim)
 {
   dim = 0;

@@ -56,7 +56,10 @@ class PairGranVepd : public Pair {
   int ncategories() const { return (int) categories.size(); }
   const std::string &category_name(int c) const { return categories[c].name; }
   std::vector<double> global_counts();    // NCOUNT values per category, then the totals
-  const vepd::Stats &local_stats() const { return stats; }
+  // numerics, summed over ranks since the start: bond updates, EP returns, EP
+  // iterations, extra substeps, non-converged returns, VE-damage solves
+  enum { NSTATS = 6 };
+  std::vector<double> global_stats();
   // per atom (local atoms, last force evaluation): intact bonds, bonds broken so far,
   // largest D_ve and D_ep among its intact bonds
   enum { A_INTACT = 0, A_BROKEN, A_DVE, A_DEP, NATOM };

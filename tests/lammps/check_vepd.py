@@ -136,7 +136,9 @@ def bonded_runs(args, c):
     c.true("the log names the categories in order",
            "contact categories (compute vepd/bonds order): 1 mastic-mastic (bonded) "
            "2 aggregate-mastic (bonded) 3 aggregate-aggregate (linear)" in ref.stdout)
-    c.close("aggregate-aggregate makes no bonds", tref[-1][7] if len(tref[-1]) > 7 else 0.0, 0.0)
+    c.close("aggregate-aggregate makes no bonds", tref[-1][7], 0.0)
+    c.true(f"elastoplastic returns happened ({tref[-1][8]:g}), none unconverged ({tref[-1][9]:g})",
+           tref[-1][8] > 0 and tref[-1][9] == 0)
     state = read_dump(ref.path("final.dump"))
     cols, rows = state
     per_atom = {k: sum(r[cols.index(k)] for r in rows) for k in ("c_va[1]", "c_va[2]")}
@@ -185,7 +187,7 @@ def bonded_runs(args, c):
     for what, r in runs.items():
         r.require_ok()
         t = thermo(r.stdout)
-        counts = lambda rows: {row[0]: row[2:] for row in rows}
+        counts = lambda rows: {row[0]: row[2:8] for row in rows}
         c.true(f"{what}: bond counts equal the serial run's", counts(t) == counts(tref))
         compare_state(c, what, state, read_dump(r.path("final.dump")))
         other = local_rows(r)
@@ -198,8 +200,8 @@ def bonded_runs(args, c):
     w = lmptest.Run(args, "in.vepd_mpi", variables={"phase": "write"}).require_ok()
     cont = lmptest.Run(args, "in.vepd_restart", workdir=w.dir).require_ok()
     t = thermo(cont.stdout)
-    c.true("restart: the bond counts continue", [row[2:] for row in t if row[0] in (1500, 2000)]
-           == [row[2:] for row in tref if row[0] in (1500, 2000)])
+    c.true("restart: the bond counts continue", [row[2:8] for row in t if row[0] in (1500, 2000)]
+           == [row[2:8] for row in tref if row[0] in (1500, 2000)])
     compare_state(c, "restart", state, read_dump(cont.path("final.dump")))
     cont.cleanup()
     ref.cleanup()
