@@ -174,6 +174,11 @@ void ep_advance(const EpConst& c, double k, double ks, int maxdepth, double& en,
   double q2 = 0.0;
   for (int j = 0; j < NS; ++j) { es_tr[j] = es[j] + dus[j]; q2 += es_tr[j] * es_tr[j]; }
   const double en_tr = en + dun, q_tr = std::sqrt(q2);
+  if (y == 0.0) {  // fully damaged in an earlier substep: the bond breaks at the end of the step
+    en = en_tr;
+    for (int j = 0; j < NS; ++j) es[j] = es_tr[j];
+    return;
+  }
   const double r = yield_residual(c, ep_sigma_n(k, en_tr, y), ks * y * q_tr, y);
   if (r <= c.rtol) {  // elastic: F <= tol and sigma_n <= b
     en = en_tr;
@@ -205,7 +210,7 @@ void ep_advance(const EpConst& c, double k, double ks, int maxdepth, double& en,
   if (R.xi > xi) xi = R.xi;  // monotone by construction; guards roundoff
   kapn += R.dupn;
   kaps += R.dups;
-  y = std::exp(-xi);
+  y = R.full_damage ? 0.0 : std::exp(-xi);
   acc.w_plastic += ep_sigma_n(k, R.en, y) * R.dupn + ks * y * R.q * R.dups;  // sigma(end) . du_p
 }
 

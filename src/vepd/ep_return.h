@@ -12,11 +12,14 @@
 //   a = C0 y, b = sigma0t y, t = tan(phi), tp = tan(psi)
 //   F = (beta sigma_s)^2 - (a - sigma_n t)^2 + (a - b t)^2               (Eq. 14)
 //   flow: du_p^n = dgam tp (a - sigma_n tp), du_p^s = dgam sigma_s        (Eqs. 16-17, lambda = dgam/2)
-// The normalised residual used everywhere (bounded, overflow-free):
+// The normalised residual used everywhere (overflow-free):
 //   r = (sA - sB)/(sA + sB),  sA = sqrt(beta^2 sigma_s^2 + (a - b t)^2),  sB = a - sigma_n t,
-// so that F = r (sA + sB)^2; beyond the apex (sigma_n > b) r is continued by a
-// positive C^1 extension, which makes "r <= 0" exactly the elastic domain
-// "F <= 0 and sigma_n <= b".
+// so that F = r (sA + sB)^2 and |r| < 1 for sigma_n <= b.  Beyond the apex (sigma_n > b)
+// r is continued linearly in sigma_n with the one-sided slope at sigma_n = b,
+//   r = (sA - cc)/(sA + cc) + 2 t sA (sigma_n - b)/(sA + cc)^2,   cc = a - b t,
+// which is positive, unbounded (linear growth) and C^1 across sigma_n = b (value and
+// gradient in (sigma_n, sigma_s) match).  So "r <= 0" is exactly the elastic domain
+// "F <= 0 and sigma_n <= b".  The solvers need only continuity: they bracket.
 #pragma once
 
 #include <cmath>
@@ -63,7 +66,9 @@ inline double yield_residual(const EpConst& c, double sn, double ss, double y) {
   }
   const double sA = norm2(c.beta * ss, cc);
   if (sn <= b) return detail::ratio(sA, c.C0 * y - sn * c.t);
-  return detail::ratio(sA, cc) + c.t * (sn - b) / cc;  // positive extension beyond the apex
+  // beyond the apex: C^1 linear continuation (slope d r/d sigma_n of the branch above at sigma_n = b)
+  const double den = sA + cc;
+  return detail::ratio(sA, cc) + 2.0 * c.t * (sA / den) * ((sn - b) / den);
 }
 
 inline double ep_sigma_n(double k, double en, double y) { return en > 0.0 ? k * y * en : k * en; }
@@ -78,6 +83,7 @@ struct EpResult {
   double xi = 0;             // new damage strain
   int iters = 0, inner = 0;
   bool converged = true;
+  bool full_damage = false;  // 1 - D = 0 to double precision: the bond breaks (any break_eps)
 };
 
 namespace detail {
@@ -119,31 +125,55 @@ struct CaseS {
   Eval operator()(const SPoint& P) const { return Eval{solve_at(P).r}; }
 };
 
-// Case P (psi > 0, any trial): unknown = normal plastic increment u = du_p^n >= 0,
-// so e_n = e_n^tr - u.  Eq. 16 gives dgam = u / (tp (a - tp sigma_n)) explicitly, and
-// the curve u -> (sigma_n, sigma_s, D) is one continuous branch through the kink of
-// the normal law at e_n = 0 (a dgam-parametrisation folds there: dgam(u) rises to
-// e_tr/(tp a) and falls back to 1/(k tp^2) as u -> inf).  r(0) > 0 and r -> -inf
-// as u -> inf (sigma_n -> -inf, sigma_s bounded), so a bracket always exists.
-// u(s) = U0 s/(1-s).  Tension part: D-free (effective x = dgam y); compression part:
-// damage solved consistently (monotone equation in xi).
+// Case P (psi > 0, any trial with q_tr > 0 or e_n^tr <= sigma0t/k): unknown = normal
+// plastic increment u = du_p^n >= 0, so e_n = e_n^tr - u.  Eq. 16 gives
+// dgam = u / (tp (a - tp sigma_n)) explicitly, and the curve u -> (sigma_n, sigma_s, D)
+// is one continuous branch through the kink of the normal law at e_n = 0 (a
+// dgam-parametrisation folds there: dgam(u) rises to e_tr/(tp a) and falls back to
+// 1/(k tp^2) as u -> inf).
+//
+// The search starts at u_min = max(0, e_n^tr - sigma0t/k): every admissible end state
+// has sigma_n <= b, i.e. k e_n <= sigma0t in tension, so the root lies beyond u_min.
+// There sigma_n <= sigma0t (1-D) < p* (1-D) (sigma0t tan(psi) <= sigma0t tan(phi) < C0),
+// so a - tp sigma_n > 0 and dgam is finite and positive along the whole search, also
+// for trials beyond the potential's vertex p* = C0/tan(psi) (the flow direction is
+// that of the end state, fully implicit).  r(u_min) > 0 if q_tr > 0 (the apex with
+// shear violates), and r -> -1 as u -> inf (sigma_n -> -inf, sigma_s bounded), so a
+// bracket always exists.
+//
+// Two phases, so that the kink at e_n = 0 is a grid point and both sides keep full
+// relative precision in e_n (near D -> 1 the root on the compression side lies within
+// ~ C0 (1-D)/(k tan psi) of e_n = 0, far below the resolution of e_n^tr - u):
+//   phase 1 (tension trials): e_n = en0 (1-s), u = u0 + en0 s, s in [0, 1]
+//            (en0 = min(e_n^tr, sigma0t/k), u0 = u_min); s = 1 is e_n = 0 exactly;
+//   phase 2 (compression side): e_n = en0 - w, u = u0 + w, w = W s/(1-s), s in [0, 1)
+//            (en0 = min(e_n^tr, 0)).
+// Tension part: D-free (effective x = dgam y); compression part: damage solved
+// consistently (monotone equation in xi).
 struct CaseP {
   const EpConst& c;
-  double k, ks, en_tr, q_tr, xi0, U0;
+  double k, ks, q_tr, xi0;
+  double en0, u0, W;  // phase start (e_n, u) and scale
+  bool linear;        // phase 1 map (else phase 2)
+  double p0 = 0.0;    // phase 1: k en0, or exactly sigma0t at the apex (so r(0) >= 0 there)
   mutable int inner = 0;
   struct Out { double r, en, q, dupn, dups, xi, y; };
   Out solve_at(const SPoint& P) const {
-    const double u = U0 * (P.s / P.oms);
-    const double en = en_tr - u;
-    if (en > 0.0) {
-      const double p = k * en;
+    if (linear) return at(en0 * P.oms, u0 + en0 * P.s, p0 * P.oms);
+    const double w = W * (P.s / P.oms), en = en0 - w;
+    return at(en, u0 + w, k * en);
+  }
+  // p = k e_n (passed separately so that the apex is hit exactly)
+  Out at(double en, double u, double p) const {
+    if (en >= 0.0) {  // (e_n = 0: the limit of both branches; this one stays finite when D = 1)
+      // p <= sigma0t < p*
       const double x = u / (c.tp * (c.C0 - c.tp * p));
       const double Q = ks * q_tr / (1.0 + x * ks);
       const double dups = x * Q;
       const double xi = xi0 + u * c.ucn_inv + dups * c.ucs_inv;
       return Out{yield_residual(c, p, Q, 1.0), en, Q / ks, u, dups, xi, std::exp(-xi)};
     }
-    const double sn = k * en, ae = -c.tp * sn;  // tp k |e_n| >= 0
+    const double sn = p, ae = -c.tp * sn;  // tp k |e_n| >= 0
     // P(y) = dgam g_s = u ks y / (tp (C0 y + tp k |e_n|))
     auto Pf = [&](double y) { return u * ks * y / (c.tp * (c.C0 * y + ae)); };
     auto h = [&](double xi) {
@@ -187,6 +217,7 @@ EpResult full_damage_or_fail(const O& o, int inner, EpResult R) {
   if (o.y == 0.0) {
     R.ok = true;
     R.kind = EpKind::Collapse;
+    R.full_damage = true;
     R.en = o.en;
     R.q = o.q;
     R.dupn = o.dupn;
@@ -205,12 +236,13 @@ inline EpResult ep_return(const EpConst& c, double k, double ks, double en_tr, d
   EpResult R;
   const double ftol = c.rtol;
   static const double kHi[] = {0.5, 1e-2, 1e-4, 1e-8, 1e-16, 1e-32, 1e-64, 1e-128, 1e-256};
+  constexpr int nHi = sizeof(kHi) / sizeof(kHi[0]);
   const double y0 = std::exp(-xi0);
   const double r0 = yield_residual(c, ep_sigma_n(k, en_tr, y0), ks * y0 * q_tr, y0);  // > 0
-  // bracket search on s in [0,1): first point with r <= 0
-  auto bracket = [&](auto& fn, SPoint& lo, SPoint& hi, double& flo, double& fhi) {
+  // bracket search on s in [0,1) from f(0) = f0 > 0: first point with r <= 0
+  auto bracket = [&](auto& fn, double f0, SPoint& lo, SPoint& hi, double& flo, double& fhi) {
     lo = SPoint{0.0, 1.0};
-    flo = r0;
+    flo = f0;
     for (double o : kHi) {
       hi = SPoint{1.0 - o, o};
       fhi = fn(hi).f;
@@ -221,27 +253,8 @@ inline EpResult ep_return(const EpConst& c, double k, double ks, double en_tr, d
     }
     return false;
   };
-  if (en_tr > 0.0) {
-    const double p_tr = k * en_tr;
-    // beyond the potential's vertex no smooth return exists; with q_tr = 0 the
-    // smooth return path ends exactly at the apex (p = sigma0t), so take it directly
-    if ((c.tp > 0.0 && p_tr >= c.pstar) || (c.tp == 0.0 && p_tr >= c.s0t) || (q_tr == 0.0 && p_tr >= c.s0t))
-      return apex_return(c, k, en_tr, q_tr, xi0);
-  }
-  if (c.tp > 0.0) {  // ---- dilatant: Case P, parametrised by the normal plastic increment
-    const double sn_tr = ep_sigma_n(k, en_tr, y0);
-    const double dg_scale = 1.0 / (ks * y0 + kp);
-    double U0 = dg_scale * c.tp * (c.C0 * y0 - c.tp * sn_tr);
-    U0 = std::fmax(U0, 1e-12 * (std::fabs(en_tr) + c.s0t / k));
-    CaseP Pc{c, k, ks, en_tr, q_tr, xi0, U0};
-    SPoint lo, hi;
-    double flo, fhi;
-    if (!bracket(Pc, lo, hi, flo, fhi)) return full_damage_or_fail(Pc.solve_at(hi), Pc.inner, R);
-    auto S = bracket_solve(Pc, lo, hi, flo, fhi, ftol, c.maxit);
-    R.iters += S.iters;
-    R.converged = S.converged;
-    const auto o = Pc.solve_at((S.fx <= ftol) ? S.x : S.hi);
-    R.inner = Pc.inner;
+  auto finish = [&](const auto& o, int inner) {
+    R.inner = inner;
     R.ok = true;
     R.kind = EpKind::Smooth;
     R.en = o.en;
@@ -250,6 +263,94 @@ inline EpResult ep_return(const EpConst& c, double k, double ks, double en_tr, d
     R.dups = o.dups;
     R.xi = o.xi;
     return R;
+  };
+  if (en_tr > 0.0) {
+    const double p_tr = k * en_tr;
+    // Explicit apex return sigma = (b, 0) only where it is the exact implicit answer:
+    //  - q_tr = 0: the Case-P path ends exactly at the apex (sigma_n = b, sigma_s = 0,
+    //    du_p^s = 0), so it is taken directly;
+    //  - psi = 0 and k e_n^tr >= sigma0t: no normal flow, so no end state satisfies both
+    //    the flow rule and sigma_n <= b; the apex is the closest admissible state.
+    // A tension trial with shear and psi > 0 (also beyond p* = C0/tan(psi)) goes to Case P.
+    if (p_tr >= c.s0t && (q_tr == 0.0 || c.tp == 0.0)) return apex_return(c, k, en_tr, q_tr, xi0);
+  }
+  if (c.tp > 0.0) {  // ---- dilatant: Case P, parametrised by the normal plastic increment
+    double en0 = en_tr, u0 = 0.0, f0 = r0, ys = y0;
+    if (en_tr > 0.0) {
+      // phase 1: e_n from min(e_n^tr, sigma0t/k) down to 0 (linear map, both ends exact)
+      double u_min = 0.0, p0 = k * en_tr;
+      if (p0 > c.s0t) { en0 = c.s0t / k; u_min = en_tr - en0; p0 = c.s0t; }
+      CaseP P1{c, k, ks, q_tr, xi0, en0, u_min, en0, true, p0};
+      if (u_min > 0.0) {  // at the apex: r >= 0, and == 0 only when q_tr is negligible
+        const auto oa = P1.solve_at(SPoint{0.0, 1.0});
+        R.iters++;
+        if (!(oa.r > ftol)) return finish(oa, P1.inner);
+        f0 = oa.r;
+      }
+      const auto o1 = P1.solve_at(SPoint{1.0, 0.0});  // at e_n = 0
+      const double f1 = o1.r;
+      R.iters++;
+      if (f1 <= 0.0) {
+        auto S = bracket_solve(P1, SPoint{0.0, 1.0}, SPoint{1.0, 0.0}, f0, f1, ftol, c.maxit);
+        R.iters += S.iters;
+        R.converged = S.converged;
+        const auto o = P1.solve_at((S.fx <= ftol) ? S.x : S.hi);
+        return finish(o, P1.inner);
+      }
+      R.inner = P1.inner;
+      en0 = 0.0;  // phase 2 starts at e_n = 0 with all of e_n^tr plastic
+      u0 = en_tr;
+      f0 = f1;
+      ys = o1.y;  // damage reached there
+    }
+    // phase 2: compression side, e_n = en0 - w, w = W s/(1-s).  Scale W: one
+    // linearised (dgam) step from the phase start at the old damage.  Near D -> 1 the
+    // root can lie many decades below W: on the compression side the damage is set by
+    // tan(psi) k |e_n| ~ C0 (1-D), down to Wlow = the same step at the damage D_s reached
+    // at e_n = 0; a downward search covers that, and wide brackets are first narrowed
+    // geometrically (bisection alone would need ~3.3 iterations per decade).
+    auto wscale = [&](double yy) { return c.tp * (c.C0 * yy - c.tp * k * en0) / (ks * yy + kp); };
+    const double W = std::fmax(wscale(y0), std::numeric_limits<double>::min());
+    const double Wlow = wscale(ys);
+    CaseP P2{c, k, ks, q_tr, xi0, en0, u0, W, false};
+    P2.inner = R.inner;
+    auto pt = [](double o) { return SPoint{o / (1.0 + o), 1.0 / (1.0 + o)}; };  // w/W = o
+    auto wr = [](const SPoint& P) { return P.s / P.oms; };
+    SPoint lo, hi;
+    double flo, fhi;
+    if (!bracket(P2, f0, lo, hi, flo, fhi)) return full_damage_or_fail(P2.solve_at(hi), P2.inner, R);
+    if (lo.s == 0.0 && Wlow < 1e-2 * W) {  // root in (0, W]: look for it further down
+      for (int j = 1; j < nHi; ++j) {
+        const SPoint x = pt(kHi[j]);
+        const double f = P2(x).f;
+        R.iters++;
+        if (f > 0.0) { lo = x; flo = f; break; }
+        hi = x;
+        fhi = f;
+      }
+      if (lo.s == 0.0) {
+        // r <= 0 down to w = 1e-256 W: the root is below that, at 1 - D <= the value
+        // there.  If that is below 1e-250 the answer is the fully damaged state.
+        const auto oh = P2.solve_at(hi);
+        if (oh.y < 1e-250) {
+          R = finish(oh, P2.inner);
+          R.kind = EpKind::Collapse;
+          R.full_damage = true;
+          return R;
+        }
+      }
+    }
+    while (lo.s > 0.0 && wr(hi) > 1e8 * wr(lo)) {  // narrow to 8 decades in w
+      const SPoint x = pt(std::sqrt(wr(lo)) * std::sqrt(wr(hi)));
+      const double f = P2(x).f;
+      R.iters++;
+      if (f > 0.0) { lo = x; flo = f; } else { hi = x; fhi = f; }
+    }
+    auto S = bracket_solve(P2, lo, hi, flo, fhi, ftol, c.maxit);
+    R.iters += S.iters;
+    R.converged = S.converged;
+    const auto o = P2.solve_at((S.fx <= ftol) ? S.x : S.hi);
+    return finish(o, P2.inner);
   }
   // ---- psi = 0: Case S, parametrised by the plastic shear increment
   CaseS Sc{c, k, ks, en_tr, q_tr, xi0};

@@ -4,6 +4,7 @@ add_executable(vepd_unit_tests
   test_param_file.cpp
   test_viscoelastic.cpp
   test_elastoplastic.cpp
+  test_ep_return.cpp
   test_linear.cpp
   test_geometry3d.cpp
   test_timestep.cpp

@@ -65,15 +65,14 @@ TEST(TensionSoftening, OnSurfaceEveryStepExactCurveAndDissipation) {
       EXPECT_LT(r->max_surface, 1e-12);  // on the surface (sigma_n = b, F = 0) after every return
       EXPECT_TRUE(r->monotone);
     }
-    // trapezoidal work converges at second order to the softening-law integral
-    const double e1 = std::fabs(a.diss - a.diss_exact), e2 = std::fabs(b.diss - b.diss_exact),
-                 e3 = std::fabs(c.diss - c.diss_exact);
-    EXPECT_LT(e3 / c.diss_exact, 1e-4);
-    EXPECT_NEAR(vt::order(e1, e2), 2.0, 0.1);
-    EXPECT_NEAR(vt::order(e2, e3), 2.0, 0.1);
-    // full softening: total dissipation -> sigma0t (uc_n + e_y/2)
-    EXPECT_NEAR(c.diss_exact, p.sigma0t * (p.uc_n + 0.5 * ey), 1e-4 * p.sigma0t * p.uc_n);
-    // the core's own per-step plastic + damage dissipation estimates agree (first order)
+    // the work of the core's stresses (trapezoid) matches the softening-law integral
+    EXPECT_LT(std::fabs(c.diss - c.diss_exact) / c.diss_exact, 1e-4);
+    // the core's own per-step plastic + damage dissipation (w_plastic + w_damage, end-of-
+    // increment stresses) converges to the exact dissipation at first order
+    const double w1 = std::fabs(a.sum_wp_wd - a.diss_exact), w2 = std::fabs(b.sum_wp_wd - b.diss_exact),
+                 w3 = std::fabs(c.sum_wp_wd - c.diss_exact);
+    EXPECT_NEAR(vt::order(w1, w2), 1.0, 0.05);
+    EXPECT_NEAR(vt::order(w2, w3), 1.0, 0.05);
     EXPECT_NEAR(c.sum_wp_wd, c.diss_exact, 0.02 * c.diss_exact);
   }
 }

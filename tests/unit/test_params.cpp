@@ -66,7 +66,13 @@ INSTANTIATE_TEST_SUITE_P(
         VepdRule{"BZeroWithDamage", [](VepdParams& p) { p.B = 0.0; }, "B ="},
         VepdRule{"BreakEpsZero", [](VepdParams& p) { p.break_eps = 0.0; }, "break_eps"},
         VepdRule{"BreakEpsOne", [](VepdParams& p) { p.break_eps = 1.0; }, "break_eps"},
-        VepdRule{"BreakDistanceZero", [](VepdParams& p) { p.break_distance = 0.0; }, "break_distance"}),
+        VepdRule{"BreakDistanceZero", [](VepdParams& p) { p.break_distance = 0.0; }, "break_distance"},
+        VepdRule{"EpRtolZero", [](VepdParams& p) { p.ep_rtol = 0.0; }, "ep_rtol"},
+        VepdRule{"EpRtolTooLarge", [](VepdParams& p) { p.ep_rtol = 1e-3; }, "ep_rtol"},
+        VepdRule{"EpRtolNaN", [](VepdParams& p) { p.ep_rtol = kNaN; }, "ep_rtol"},
+        VepdRule{"EpMaxIterBelowTen", [](VepdParams& p) { p.ep_max_iter = 9; }, "ep_max_iter"},
+        VepdRule{"EpMaxDepthNegative", [](VepdParams& p) { p.ep_max_depth = -1; }, "ep_max_depth"},
+        VepdRule{"EpMaxDepthAboveThirty", [](VepdParams& p) { p.ep_max_depth = 31; }, "ep_max_depth"}),
     [](const ::testing::TestParamInfo<VepdRule>& i) { return std::string(i.param.name); });
 
 TEST(VepdRejects, C0MessageExplainsEq15) {
@@ -103,6 +109,17 @@ TEST(VepdAccepts, ThresholdsMayBeZeroWhenVeDamageIsOff) {
   BondLaw b(p, 2, 1e-6);
   EXPECT_FALSE(b.ve_damage_on());
   EXPECT_EQ(b.layout().dve, -1);
+}
+
+TEST(VepdAccepts, ReturnMappingControlsAtTheirLimits) {
+  VepdParams p = vt::table2_mm();
+  p.ep_rtol = 0.99e-3;
+  p.ep_max_iter = 10;
+  p.ep_max_depth = 0;
+  EXPECT_NO_THROW(BondLaw(p, 2, 1e-6));
+  p.ep_rtol = 1e-300;
+  p.ep_max_depth = 30;
+  EXPECT_NO_THROW(BondLaw(p, 3, 1e-6));
 }
 
 TEST(VepdAccepts, EdgeAnglesAndZeroArms) {

@@ -5,8 +5,10 @@
 // After every step: no NaN/Inf; D_ep, D_ve in [0,1] and non-decreasing; the EP
 // state admissible, F <= tol * ((a - s_n t)^2 + (beta s_s)^2 + (a - b t)^2) with
 // tol = 1e-9 and s_n <= b (1 + 1e-9) (yield function of Eq. 14 evaluated by the
-// test itself from the stored elastic displacements); plastic work sigma . du_p >= 0
-// and damage dissipation Y dD >= 0.
+// test itself from the stored elastic displacements); after a smooth (non-apex)
+// return also |F| <= tol * (...) (consistency: on the surface, not inside it; the
+// bonds live down to 1 - D = 1e-12); plastic work sigma . du_p >= 0 and damage
+// dissipation Y dD >= 0.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -59,7 +61,8 @@ TEST(Sweep, RandomStiffAndExtremePaths) {
   const int kPaths = 100000, kSteps = 6;
   Stats total;
   std::uint64_t steps = 0, plastic = 0, checked = 0, broke = 0;
-  double worst_F = -1e300, worst_apex = -1e300;
+  double worst_F = -1e300, worst_apex = -1e300, worst_smooth = 0;
+  std::uint64_t smooth = 0;
   for (int path = 0; path < kPaths; ++path) {
     const double dt = 1e-3;
     const VepdParams p = random_params(g, dt);
@@ -118,6 +121,12 @@ TEST(Sweep, RandomStiffAndExtremePaths) {
       worst_F = std::max(worst_F, y.Frel);
       worst_apex = std::max(worst_apex, y.over_apex / (b + std::fabs(sn)));
       ASSERT_LE(y.Frel, 1e-9) << "path " << path << " step " << s << " sn " << sn << " ss " << ss << " D " << D;
+      if (o.plastic && !o.apex) {  // a smooth return ends ON the surface: consistency, two-sided
+        ++smooth;
+        worst_smooth = std::max(worst_smooth, std::fabs(y.Frel));
+        ASSERT_LE(std::fabs(y.Frel), 1e-9) << "path " << path << " step " << s << " sn " << sn << " ss " << ss
+                                           << " 1-D " << y1;
+      }
       ASSERT_LE(y.over_apex, 1e-9 * (b + std::fabs(sn))) << "path " << path;
       ASSERT_NEAR(o.ep_n, sn, 1e-12 * (std::fabs(sn) + 1e-300));
       // dissipation
@@ -131,12 +140,13 @@ TEST(Sweep, RandomStiffAndExtremePaths) {
   }
   RecordProperty("steps", std::to_string(steps));
   std::printf("sweep: %llu steps, %llu checked, %llu plastic, %llu broken; returns %llu (apex %llu), "
-              "iterations %llu (inner %llu), substeps %llu, nonconverged %llu, worst F_rel %.3g, worst apex %.3g\n",
+              "iterations %llu (inner %llu), substeps %llu, nonconverged %llu, worst F_rel %.3g, worst apex %.3g; "
+              "%llu smooth-return end states, worst |F_rel| %.3g\n",
               (unsigned long long)steps, (unsigned long long)checked, (unsigned long long)plastic,
               (unsigned long long)broke, (unsigned long long)total.plastic_returns,
               (unsigned long long)total.apex_returns, (unsigned long long)total.ep_iterations,
               (unsigned long long)total.inner_iterations, (unsigned long long)total.substeps,
-              (unsigned long long)total.nonconverged, worst_F, worst_apex);
+              (unsigned long long)total.nonconverged, worst_F, worst_apex, (unsigned long long)smooth, worst_smooth);
   EXPECT_GT(plastic, steps / 10);  // the sweep really exercises the return mapping
   EXPECT_GT(total.apex_returns, 1000u);
   // bounded work: average outer iterations per return
