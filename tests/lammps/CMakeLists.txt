@@ -84,3 +84,4 @@ deck_error(vepd.error.break_eps in.vepd_error "ERROR: Pair style gran/vepd: brea
 deck_error(vepd.error.thickness in.vepd_error "ERROR: Pair style gran/vepd: thickness = 0 must be > 0" ${VEPD_ERR} -var case 15)
 deck_check(vepd.tension_softening check_vepd.py tension_softening)
 deck_check(vepd.ramp_relaxation check_vepd.py ramp_relaxation)
+deck_check(vepd.bonded_runs_3d check_vepd.py bonded_runs_3d mpi)

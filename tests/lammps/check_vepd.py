@@ -126,10 +126,11 @@ def compare_state(c, what, ref, other, pos_tol=1e-12, rel_tol=1e-6):
         c.true(f"{what}: {k} differs by {diff:.3g} (tolerance {tol:.3g})", diff <= tol)
 
 
-def bonded_runs(args, c):
+def bonded_runs(args, c, dim=2):
     """The same bonded packing: serial, 2 ranks, newton on/off; runs split in two; and
     continued from a restart file.  Bond counts equal, states equal within round-off."""
-    ref = lmptest.Run(args, "in.vepd_mpi").require_ok()
+    V = {"dim": dim}
+    ref = lmptest.Run(args, "in.vepd_mpi", variables=V).require_ok()
     tref = thermo(ref.stdout)
     made, broken = tref[-1][5], tref[-1][3]    # c_bonds[20], c_bonds[17]: totals
     c.true(f"bonds were made ({made:g}) and some broke ({broken:g})", made > 300 and broken > 0)
@@ -177,12 +178,12 @@ def bonded_runs(args, c):
                 c.close(f"pair/local {key}: shear force", r[4], v[5], rtol=1e-12, atol=1e-15)
     c.true(f"pair/local matched most bonds ({matched} of {len(bonded)})", matched >= 0.9 * len(bonded))
     runs = {
-        "np 2, newton on": lmptest.Run(args, "in.vepd_mpi", np=2),
-        "np 1, newton off": lmptest.Run(args, "in.vepd_mpi", variables={"newton": "off"}),
-        "np 2, newton off": lmptest.Run(args, "in.vepd_mpi", np=2, variables={"newton": "off"}),
-        "run 1000 + run 1000": lmptest.Run(args, "in.vepd_mpi", variables={"phase": "split"}),
+        "np 2, newton on": lmptest.Run(args, "in.vepd_mpi", np=2, variables=V),
+        "np 1, newton off": lmptest.Run(args, "in.vepd_mpi", variables=dict(V, newton="off")),
+        "np 2, newton off": lmptest.Run(args, "in.vepd_mpi", np=2, variables=dict(V, newton="off")),
+        "run 1000 + run 1000": lmptest.Run(args, "in.vepd_mpi", variables=dict(V, phase="split")),
         # a rebuild every step: bonds (non-touching pairs) keep their history
-        "rebuild every step": lmptest.Run(args, "in.vepd_mpi", variables={"check": "no"}),
+        "rebuild every step": lmptest.Run(args, "in.vepd_mpi", variables=dict(V, check="no")),
     }
     for what, r in runs.items():
         r.require_ok()
@@ -197,8 +198,8 @@ def bonded_runs(args, c):
         c.true(f"{what}: local normal forces agree ({worst:.3g} of {scale:.3g})", worst <= 1e-6 * scale)
         r.cleanup()
     # restart: write at step 1000, continue in a new lmp from the file
-    w = lmptest.Run(args, "in.vepd_mpi", variables={"phase": "write"}).require_ok()
-    cont = lmptest.Run(args, "in.vepd_restart", workdir=w.dir).require_ok()
+    w = lmptest.Run(args, "in.vepd_mpi", variables=dict(V, phase="write")).require_ok()
+    cont = lmptest.Run(args, "in.vepd_restart", workdir=w.dir, variables=V).require_ok()
     t = thermo(cont.stdout)
     c.true("restart: the bond counts continue", [row[2:8] for row in t if row[0] in (1500, 2000)]
            == [row[2:8] for row in tref if row[0] in (1500, 2000)])
@@ -255,7 +256,7 @@ def ramp_relaxation(args, c):
     r.cleanup()
 
 
-CASES = {"tension_softening": tension_softening, "ramp_relaxation": ramp_relaxation, "bonded_runs": bonded_runs, "rate_normal": rate_normal, "rate_shear": rate_shear,
+CASES = {"bonded_runs_3d": lambda a, c: bonded_runs(a, c, 3), "tension_softening": tension_softening, "ramp_relaxation": ramp_relaxation, "bonded_runs": bonded_runs, "rate_normal": rate_normal, "rate_shear": rate_shear,
          "rate_normal_3d": lambda a, c: rate_normal(a, c, 3),
          "rate_shear_3d": lambda a, c: rate_shear(a, c, 3), "parity_granular": parity_granular}
 
