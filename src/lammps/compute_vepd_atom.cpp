@@ -13,18 +13,11 @@
 
 using namespace LAMMPS_NS;
 
-static PairGranVepd *find_vepd(LAMMPS *lmp)
-{
-  int dim = 0;
-  Pair *p = lmp->force->pair;
-  return p ? static_cast<PairGranVepd *>(p->extract("gran/vepd", dim)) : nullptr;
-}
-
 ComputeVepdAtom::ComputeVepdAtom(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), pair(nullptr), nmax(0), values(nullptr)
 {
   if (narg != 3) error->all(FLERR, "Illegal compute vepd/atom command: it takes no arguments");
-  pair = find_vepd(lmp);
+  pair = PairGranVepd::find(lmp);
   if (!pair) error->all(FLERR, "Compute vepd/atom needs pair_style gran/vepd defined first");
   peratom_flag = 1;
   size_peratom_cols = PairGranVepd::NATOM;
@@ -37,7 +30,7 @@ ComputeVepdAtom::~ComputeVepdAtom()
 
 void ComputeVepdAtom::init()
 {
-  pair = find_vepd(lmp);
+  pair = PairGranVepd::find(lmp);
   if (!pair) error->all(FLERR, "Compute vepd/atom needs pair_style gran/vepd");
 }
 

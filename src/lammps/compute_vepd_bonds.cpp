@@ -14,8 +14,7 @@ ComputeVepdBonds::ComputeVepdBonds(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), pair(nullptr)
 {
   if (narg != 3) error->all(FLERR, "Illegal compute vepd/bonds command: it takes no arguments");
-  int dim = 0;
-  pair = force->pair ? static_cast<PairGranVepd *>(force->pair->extract("gran/vepd", dim)) : nullptr;
+  pair = PairGranVepd::find(lmp);
   if (!pair)
     error->all(FLERR, "Compute vepd/bonds needs pair_style gran/vepd with its pair_coeff defined first");
   vector_flag = 1;
@@ -32,8 +31,7 @@ ComputeVepdBonds::~ComputeVepdBonds()
 
 void ComputeVepdBonds::init()
 {
-  int dim = 0;
-  pair = force->pair ? static_cast<PairGranVepd *>(force->pair->extract("gran/vepd", dim)) : nullptr;
+  pair = PairGranVepd::find(lmp);
   if (!pair) error->all(FLERR, "Compute vepd/bonds needs pair_style gran/vepd");
   if (PairGranVepd::NCOUNT * (pair->ncategories() + 1) + PairGranVepd::NSTATS != size_vector)
     error->all(FLERR, "Compute vepd/bonds: the contact categories changed; define the compute again");

@@ -20,13 +20,6 @@
 
 using namespace LAMMPS_NS;
 
-static PairGranVepd *find_vepd(LAMMPS *lmp)
-{
-  int dim = 0;
-  Pair *p = lmp->force->pair;
-  return p ? static_cast<PairGranVepd *>(p->extract("gran/vepd", dim)) : nullptr;
-}
-
 ComputeVepdLocal::ComputeVepdLocal(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), pair(nullptr), bonds_only(0), nmax(0), rows(nullptr)
 {
@@ -48,7 +41,7 @@ ComputeVepdLocal::~ComputeVepdLocal()
 
 void ComputeVepdLocal::init()
 {
-  pair = find_vepd(lmp);
+  pair = PairGranVepd::find(lmp);
   if (!pair) error->all(FLERR, "Compute vepd/local needs pair_style gran/vepd");
 }
 

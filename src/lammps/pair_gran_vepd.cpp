@@ -834,6 +834,13 @@ std::vector<double> PairGranVepd::global_stats()
   return sum;
 }
 
+PairGranVepd *PairGranVepd::find(LAMMPS *lmp)
+{
+  int dim = 0;
+  Pair *p = lmp->force->pair;
+  return p ? static_cast<PairGranVepd *>(p->extract("gran/vepd", dim)) : nullptr;
+}
+
 void *PairGranVepd::extract(const char *name, int &dim)
 {
   dim = 0;

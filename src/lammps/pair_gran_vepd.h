@@ -42,6 +42,7 @@ class PairGranVepd : public Pair {
   double memory_usage() override;
 
   // ---- for the computes (compute vepd/bonds, vepd/atom, vepd/local)
+  static PairGranVepd *find(class LAMMPS *);    // the active gran/vepd, or nullptr
   enum { LINEAR = 0, VEPD = 1 };
   struct Category {
     std::string name;    // "matA-matB"

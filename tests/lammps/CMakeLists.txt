@@ -85,3 +85,5 @@ deck_error(vepd.error.thickness in.vepd_error "ERROR: Pair style gran/vepd: thic
 deck_check(vepd.tension_softening check_vepd.py tension_softening)
 deck_check(vepd.ramp_relaxation check_vepd.py ramp_relaxation)
 deck_check(vepd.bonded_runs_3d check_vepd.py bonded_runs_3d mpi)
+deck_error(vepd.error.compute_before_pair in.vepd_error "ERROR: Compute vepd/bonds needs pair_style gran/vepd with its pair_coeff defined first" ${VEPD_ERR} -var case 16)
+deck_error(vepd.error.compute_other_pair in.vepd_error "ERROR: Compute vepd/local needs pair_style gran/vepd" ${VEPD_ERR} -var case 17)
