@@ -25,6 +25,23 @@ def run(lmp, style, nx, ny, steps, temp):
     return natoms, pair / steps, loop / steps
 
 
+def instructions(lmp, style, nx, ny, steps, temp):
+    """Instructions in the pair style's compute(), counted by callgrind (repeatable,
+    whatever else the machine is doing)."""
+    deck = os.path.join(ROOT, "bench", "lammps", "in.bench_pair")
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "cg.out")
+        subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}", lmp, "-in", deck,
+                        "-log", "none", "-screen", "none", "-var", "style", style, "-var", "nx", str(nx),
+                        "-var", "ny", str(ny), "-var", "steps", str(steps), "-var", "temp", str(temp),
+                        "-var", "potdir", os.path.join(ROOT, "potentials")],
+                       cwd=d, capture_output=True, check=True)
+        ann = subprocess.run(["callgrind_annotate", "--inclusive=yes", out], capture_output=True,
+                             text=True, check=True).stdout
+    m = re.search(r"^\s*([\d,]+) .*Pair\w*::compute\(int, int\)", ann, re.M)
+    return int(m.group(1).replace(",", ""))
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
@@ -34,7 +51,16 @@ def main():
     p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--temp", type=float, default=1e11,
                    help="velocity create temperature (K): 1e11 gives v ~ 1 mm/s, 1e13 ~ 1 cm/s")
+    p.add_argument("--callgrind", action="store_true",
+                   help="count instructions of the pair compute with valgrind instead of timing")
     a = p.parse_args()
+    if a.callgrind:
+        counts = {s: instructions(a.lmp, s, a.nx, a.ny, a.steps, a.temp) for s in ("granular", "linear", "vepd")}
+        print("| pair style | instructions in compute() | ratio to granular |")
+        print("|---|---|---|")
+        for s, n in counts.items():
+            print(f"| {s} | {n:,} | {n / counts['granular']:.2f} |")
+        return
     res = {}
     for style in ("granular", "linear", "vepd"):
         best = None

@@ -9,6 +9,7 @@
 #include "version.h"
 
 #include "fix_damping_cundall.h"
+#include "fix_wheel_track.h"
 #include "pair_gran_vepd.h"
 #include "compute_vepd_atom.h"
 #include "compute_vepd_bonds.h"
@@ -77,6 +78,8 @@ const std::vector<lammpsplugin_t> &asphalt_dem::styles()
   static const std::vector<lammpsplugin_t> list = {
       fix_entry("damping/cundall", "local non-viscous (Cundall) damping, seed Eqs. 1-2",
                 &fix_creator<FixDampingCundall>),
+      fix_entry("wheel/track", "wheel-tracking rig: plate, lateral walls, load-controlled wheel (seed section 3.3)",
+                &fix_creator<FixWheelTrack>),
       pair_entry("gran/vepd", "bonded viscoelastic-elastoplastic-damage granular contacts, seed Eqs. 7-23",
                  &pair_creator<PairGranVepd>),
       compute_entry("vepd/bonds", "bond counts of pair gran/vepd per contact category",

@@ -472,12 +472,13 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
     double *const allhistory = firsthistory[i];
     const int *const jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    const int *const cat_row = type2cat[itype].data();
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
       const double radj = radius[j];
-      const int icat = type2cat[itype][jtype];
+      const int icat = cat_row[jtype];
       Category &cat = categories[icat];
       double *const hist = &allhistory[size_history * jj];
       double *const st = hist + 1;    // the core's bond state

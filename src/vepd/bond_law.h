@@ -255,11 +255,18 @@ inline double ve_damage_step(double D0, double dtT, double B, double Pn, double 
 template <int NS, int NA, bool DMG>
 void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const double* dus, BondOutput& out,
                  Stats* stats) {
-  out = BondOutput{};
   if (st[Layout::FLAG] != 1.0) {
+    out = BondOutput{};
     out.broken = (st[Layout::FLAG] == 2.0);
     return;
   }
+  // every field is written below (the shear arrays' first NS entries; the others are
+  // zeroed here): no full-struct reset in the hot path
+  if constexpr (NS == 1) {
+    out.sig_s[1] = out.sig_s[2] = out.ve_s[1] = out.ve_s[2] = out.ep_s[1] = out.ep_s[2] = 0.0;
+  }
+  out.d_ve = 0.0;
+  out.broken = out.just_broken = false;
   const Layout& lay = L.lay_;
   st[Layout::UN] += dun;
 
@@ -313,13 +320,14 @@ void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const d
     st[Layout::KAPS] = kaps;
     st[Layout::YEP] = yep;
   }
-  const double Dep = -std::expm1(-xi);
+  // D_ep = 1 - exp(-xi) (Eq. 18); without a return xi is unchanged and 1 - y is as good
+  const double Dep = (acc.returns > 0) ? -std::expm1(-xi) : 1.0 - yep;
   out.ep_n = (en > 0.0) ? k * yep * en : k * en;  // Eq. 12
   double es2 = 0.0;
   for (int j = 0; j < NS; ++j) { out.ep_s[j] = ks * yep * es[j]; es2 += es[j] * es[j]; }  // Eq. 13
   out.d_ep = Dep;
   out.w_plastic = acc.w_plastic;
-  out.w_damage = 0.5 * (k * (en > 0.0 ? en * en : 0.0) + ks * es2) * (y_old - yep);
+  out.w_damage = (acc.returns > 0) ? 0.5 * (k * (en > 0.0 ? en * en : 0.0) + ks * es2) * (y_old - yep) : 0.0;
   out.ep_iterations = acc.iters;
   out.ep_substeps = acc.substeps;
   out.plastic = acc.returns > 0;
