@@ -16,9 +16,11 @@ endfunction()
 
 # deck, expected message (regex), lmp -var arguments...
 function(deck_error name deck regex)
+  # run in the build tree: a deck that gets as far as writing output must not write
+  # into the source tree
   add_test(NAME ${name}
-           COMMAND lmp -in ${deck} -log none -nocite ${ARGN}
-           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/decks)
+           COMMAND lmp -in ${CMAKE_CURRENT_SOURCE_DIR}/decks/${deck} -log none -nocite ${ARGN}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}" LABELS "error")
 endfunction()
 
@@ -63,6 +65,7 @@ deck_check(vepd.rate_normal check_vepd.py rate_normal)
 deck_check(vepd.rate_shear check_vepd.py rate_shear)
 deck_check(vepd.parity_granular check_vepd.py parity_granular)
 deck_error(vepd.error.timestep in.vepd_pair "ERROR: Pair gran/vepd: time step 1e-05 is above the stability bound" -var potdir ${PROJECT_SOURCE_DIR}/potentials -var dtcheck error)
+deck_error(vepd.warning.timestep in.vepd_pair "WARNING: Pair gran/vepd: time step 1e-05 is above the seed's critical estimate 0.2 sqrt\\(m/k\\) = 1.44" -var potdir ${PROJECT_SOURCE_DIR}/potentials -var dtcheck warn -var steps 10)
 deck_check(vepd.rate_normal_3d check_vepd.py rate_normal_3d)
 deck_check(vepd.rate_shear_3d check_vepd.py rate_shear_3d)
 deck_check(vepd.bonded_runs check_vepd.py bonded_runs mpi)
