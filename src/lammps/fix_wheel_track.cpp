@@ -304,6 +304,7 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   restart_peratom = 1;
   maxexchange = NSURF;
+  create_attribute = 1;    // atoms created later start without history (set_arrays)
 
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);

@@ -1,0 +1,299 @@
+"""Deck tests of fix wheel/track against closed forms (docs/commands/fix_wheel_track.md)."""
+
+import math
+import os
+import tempfile
+
+import lmptest
+
+# Table 1, particle-wall (typed here independently of potentials/AC10.vepd)
+E_WALL, K_RATIO, MU_WALL = 0.4e6, 2.4, 0.2
+T_PASS, PASSES_PER_MIN = 0.0837, 53.0
+
+
+def kn_wall(E, R, t=1.0):
+    """Deformability method, seed Eqs. 21-22, particle-wall: kn = E/L A_c, L = R, A_c = 2 R t."""
+    return E / R * (2.0 * R * t)
+
+
+def rows(d):
+    keys = list(d)
+    return [dict(zip(keys, vals)) for vals in zip(*d.values())]
+
+
+# --- one disk under the wheel --------------------------------------------------------
+
+def single_static(args, c, thickness=1.0):
+    R, P, ramp, dt = 0.0015, 70.0, 0.01, 4.0e-6
+    extra = "full/tol 0.01" if thickness == 1.0 else f"thickness {thickness}"
+    r = lmptest.Run(args, "in.wheel_single", variables={"extra": extra}).require_ok()
+    d = rows(r.table("single.dat"))
+    kn = kn_wall(E_WALL, R, thickness)
+    delta = P / kn
+    end = d[-1]
+    # static overlaps: wheel-disk and disk-plate, each load / kn (plate at y = 0)
+    c.close("disk-plate overlap R - y = P/kn", R - end["y1"], delta, rtol=1e-6)
+    c.close("wheel-disk overlap y + R - y_wheel = P/kn", end["y1"] + R - end["wheel_y"], delta, rtol=1e-6)
+    c.close("wheel force = load", end["fwheel"], P, rtol=1e-6)
+    c.close("plate reaction = wheel force (force balance)", end["fplate"], end["fwheel"], rtol=1e-6)
+    c.true(f"one wheel contact and one plate contact ({end['nwheel']:g}, {end['nplate']:g})",
+           end["nwheel"] == 1 and end["nplate"] == 1)
+    c.true(f"wheel at rest: |v| = {abs(end['wheel_v']):.3g} m/s < 1e-9", abs(end["wheel_v"]) < 1e-9)
+    c.true(f"disk at rest: |vy| = {abs(end['vy1']):.3g} m/s < 1e-9", abs(end["vy1"]) < 1e-9)
+    c.close("no net force on the disk", end["fy1"], 0.0, atol=1e-6 * P)
+    # the schedule: a linear ramp from the first contact, then constant
+    for row in d:
+        want = P * min(1.0, row["tload"] / ramp) if row["phase"] > 0 else 0.0
+        c.close(f"applied load at t={row['t']:.6g}", row["pnow"], want, rtol=1e-9, atol=1e-9)
+        c.close(f"equivalent passes at t={row['t']:.6g}", row["passes"], row["tload"] / T_PASS, rtol=1e-12)
+        c.close(f"cycles = passes/2 at t={row['t']:.6g}", row["cycles"], row["passes"] / 2, rtol=1e-12)
+    # settles without oscillation: the force never exceeds the load by more than 1 %,
+    # the wheel never goes below its final position by more than 1 % of its travel
+    travel = 2.0 * delta
+    fmax = max(row["fwheel"] for row in d)
+    ymin = min(row["wheel_y"] for row in d)
+    c.true(f"force overshoot {fmax / P - 1:.3g} below 1 %", fmax <= 1.01 * P)
+    c.true(f"position overshoot {(end['wheel_y'] - ymin) / travel:.3g} of the travel below 1 %",
+           end["wheel_y"] - ymin <= 0.01 * travel)
+    late = [row for row in d if row["t"] >= 2 * ramp]
+    c.true("settled within 2 ramp times: |F - P| < 1e-3 P",
+           late and all(abs(row["fwheel"] - P) < 1e-3 * P for row in late))
+    # rut depths: since the first contact and since the full load
+    first = next(row for row in d if row["phase"] > 0)
+    c.true("the first contact is within the first steps", first["t"] <= 20 * dt)
+    # the wheel starts touching (bottom = top of the disk, no overlap), stays a step
+    # (v = 0), then descends at vmax = 0.05 m/s: the first contact is at 2R - vmax dt
+    c.close("rut depth since the first contact at the end", end["rut_contact"],
+            2 * R - 0.05 * dt - end["wheel_y"], atol=1e-15)
+    full = [row for row in d if row["phase"] == 2]
+    c.true("the wheel carries the full load", len(full) > 0)
+    c.true("full load after the ramp", full and full[0]["t"] >= ramp and full[0]["fwheel"] >= 0.99 * P)
+    yfull = [row["rut_full"] + row["wheel_y"] for row in full]
+    c.true("rut depth since full load = y_full - y_wheel (y_full fixed)",
+           max(yfull) - min(yfull) < 1e-15)
+    c.true("rut depth since full load is 0 before it",
+           all(row["rut_full"] == 0.0 for row in d if row["phase"] < 2))
+    r.cleanup()
+
+
+def cyclic(args, c):
+    """Cyclic loading: pass 2 ms every 10 ms (6000 passes a minute) at dt = 1e-5 s."""
+    P, tp, ppm, dt = 70.0, 0.002, 6000.0, 1.0e-5
+    period = 60.0 / ppm
+    r = lmptest.Run(args, "in.wheel_single", variables={
+        "loading": "cyclic", "extra": f"pass {tp} passes/min {ppm} servo 0.05 1.0", "dt": dt,
+        "steps": 3000, "every": 1}).require_ok()
+    d = rows(r.table("single.dat"))
+    loaded = [row for row in d if row["phase"] > 0]
+    c.true("loading started", len(loaded) > 2900)
+    t0 = loaded[0]["t"]
+    for row in loaded:
+        c.close(f"loading time at t={row['t']:.6g}", row["tload"], row["t"] - t0, atol=1e-9 * dt)
+        n = round(row["tload"] / dt)    # steps since the first contact
+        k, m = divmod(n, round(period / dt))
+        on = m < round(tp / dt)
+        c.close(f"applied load at step {n} of the loading", row["pnow"], P if on else 0.0)
+        c.close(f"passes at step {n}", row["passes"], k + min(m * dt, tp) / tp, rtol=1e-9, atol=1e-12)
+    # on for exactly the pass time at the period: runs of "on" rows
+    runs, cur, start = [], None, 0
+    for i, row in enumerate(loaded):
+        on = row["pnow"] > 0
+        if on != cur:
+            if cur is not None:
+                runs.append((cur, i - start, loaded[start]["tload"]))
+            cur, start = on, i
+    runs.append((cur, len(loaded) - start, loaded[start]["tload"]))
+    on_runs = [x for x in runs if x[0]]
+    c.true(f"three passes ({len(on_runs)})", len(on_runs) == 3)
+    for _, length, tstart in on_runs:
+        c.close(f"pass starting at {tstart:.6g} s lasts pass/dt steps", length, round(tp / dt))
+    for k, (_, _, tstart) in enumerate(on_runs):
+        c.close(f"pass {k} starts at k * 60/passes_per_min", tstart, k * period, atol=1e-9)
+    off_full = [x for x in runs[1:-1] if not x[0]]
+    for _, length, _ in off_full:
+        c.close("off for the rest of the period", length, round((period - tp) / dt))
+    # the wheel follows: carries the load at the end of each pass, releases it after
+    by_n = {round(row["tload"] / dt): row for row in loaded}
+    for k in range(3):
+        end_on = by_n[k * round(period / dt) + round(tp / dt) - 1]
+        c.true(f"pass {k}: the wheel carries the load at its end ({end_on['fwheel']:.4g} N/m)",
+               abs(end_on["fwheel"] - P) < 0.02 * P)
+        if k < 2:
+            end_off = by_n[(k + 1) * round(period / dt) - 1]
+            c.true(f"pass {k}: released before the next ({end_off['fwheel']:.3g} N/m)",
+                   end_off["fwheel"] < 0.01 * P)
+    r.cleanup()
+
+
+# --- the wheel is a rectangle ----------------------------------------------------------
+
+def corner(args, c):
+    """Forces of the held wheel on four held disks (in.wheel_corner): corners push along
+    corner -> centre with the overlap with the corner point; faces along their normals;
+    friction grows by kt |vt| dt a step up to mu Fn; torque -R Fs."""
+    R, yw, dt = 0.002, 0.01, 1.0e-5
+    E, kr, mu = 1.0e5, 2.4, 0.5                  # param_files/linear_only.vepd, wall grain
+    kn = kn_wall(E, R)
+    kt = kn / kr
+    pfile = os.path.join(lmptest.HERE, "param_files", "linear_only.vepd")
+    r = lmptest.Run(args, "in.wheel_corner", variables={"pfile": pfile}).require_ok()
+    d = rows(r.table("corner.dat"))
+    c.true(f"rows ({len(d)})", len(d) == 41)
+    # corner points and the disks' centres (as in the deck)
+    cr, cl = (0.025, yw), (-0.025, yw)
+    p1 = (0.025 + 0.0015 * math.cos(math.pi / 6), yw - 0.0015 * math.sin(math.pi / 6))
+    p2 = (-0.025 - 0.001 * math.cos(math.pi / 4), yw - 0.001 * math.sin(math.pi / 4))
+    fcorner = []
+    for p, q in ((p1, cr), (p2, cl)):
+        dx, dy = p[0] - q[0], p[1] - q[1]
+        dist = math.hypot(dx, dy)
+        fn = kn * (R - dist)
+        fcorner.append((fn * dx / dist, fn * dy / dist))
+    # what an infinite bottom face (a line) would give atom 1, to show the test discriminates
+    line_fy = -kn * (R - (yw - p1[1]))
+    c.true("the corner force differs from an infinite face's", abs(fcorner[0][1] - line_fy) > 0.5 * abs(line_fy))
+    f3 = kn * (R - 0.0012)                       # right face, normal +x
+    f4 = kn * (R - 0.0018)                       # bottom face, normal -y
+    for row in d:
+        s = int(row["step"])
+        c.close(f"step {s}: atom 1 fx (corner)", row["fx1"], fcorner[0][0], rtol=1e-9)
+        c.close(f"step {s}: atom 1 fy (corner)", row["fy1"], fcorner[0][1], rtol=1e-9)
+        c.close(f"step {s}: atom 2 fx (corner)", row["fx2"], fcorner[1][0], rtol=1e-9)
+        c.close(f"step {s}: atom 2 fy (corner)", row["fy2"], fcorner[1][1], rtol=1e-9)
+        # atom 3: right face, spinning at omega = 100/s: vt = -R omega along t = (0, 1)
+        fs3 = min(kt * s * R * 100.0 * dt, mu * f3)
+        c.close(f"step {s}: atom 3 fx (face)", row["fx3"], f3, rtol=1e-9)
+        c.close(f"step {s}: atom 3 fy (friction)", row["fy3"], fs3, rtol=1e-9, atol=1e-12)
+        c.close(f"step {s}: atom 3 torque", row["tz3"], -R * fs3, rtol=1e-9, atol=1e-15)
+        # atom 4: bottom face, sliding at vx = 1 m/s: t = (1, 0), Fs = -kt vx dt s, |Fs| <= mu Fn
+        fs4 = -min(kt * s * 1.0 * dt, mu * f4)
+        c.close(f"step {s}: atom 4 fy (face)", row["fy4"], -f4, rtol=1e-9)
+        c.close(f"step {s}: atom 4 fx (friction)", row["fx4"], fs4, rtol=1e-9, atol=1e-12)
+        c.close(f"step {s}: atom 4 torque", row["tz4"], -R * fs4, rtol=1e-9, atol=1e-15)
+        c.close(f"step {s}: four wheel contacts", row["nwheel"], 4)
+        c.close(f"step {s}: wheel force = -sum of the disks' fy",
+                row["fwheel"], -(row["fy1"] + row["fy2"] + row["fy3"] + row["fy4"]), rtol=1e-12)
+        c.close(f"step {s}: wheel horizontal force = -sum of the disks' fx",
+                row["fwheel_x"], -(row["fx1"] + row["fx2"] + row["fx3"] + row["fx4"]), rtol=1e-12)
+    c.true("atom 4 slides by the end", abs(d[-1]["fx4"]) == mu * f4 or
+           abs(abs(d[-1]["fx4"]) - mu * f4) < 1e-9 * f4)
+    c.true("atom 4 sticks at first", abs(d[5]["fx4"]) < mu * f4)
+    r.cleanup()
+
+
+def gauge(args, c):
+    """Lateral deformation (in.wheel_gauge): the outermost disk edge within the gauge band,
+    relative to its position when the wheel first carries the full load."""
+    v = 0.01
+    r = lmptest.Run(args, "in.wheel_gauge").require_ok()
+    d = rows(r.table("gauge.dat"))
+    full = [row for row in d if row["phase"] == 2]
+    before = [row for row in d if row["phase"] < 2]
+    c.true("the wheel carries the full load", len(full) > 10 and len(before) > 2)
+    c.true("0 before the full load", all(row["gauge_left"] == 0 and row["gauge_right"] == 0 for row in before))
+    # t_full from the first samples (outward at v on both sides, atom 4 ignored)
+    tf = full[0]["t"] - full[0]["gauge_left"] / v
+    c.true(f"full load reached after the ramp (t = {tf:.5g})", 0.01 <= tf <= full[0]["t"])
+    for row in full:
+        c.close(f"left gauge at t={row['t']:.5g}", row["gauge_left"], v * (row["t"] - tf), rtol=1e-9, atol=1e-14)
+        c.close(f"right gauge at t={row['t']:.5g}", row["gauge_right"], v * (row["t"] - tf), rtol=1e-9, atol=1e-14)
+    r.cleanup()
+
+
+# --- a packing ------------------------------------------------------------------------
+
+def confined(args, c):
+    """Hexagonal packing squeezed by the wheel between the two walls (in.wheel_pack): the
+    walls are pushed apart with equal and opposite forces, and wheel force = plate
+    reaction + wall friction (no gravity)."""
+    P = 700.0
+    r = lmptest.Run(args, "in.wheel_pack", variables={"steps": 6000}).require_ok()
+    d = rows(r.table("pack.dat"))
+    end = d[-1]
+    c.close("wheel force = load", end["fwheel"], P, rtol=1e-4)
+    c.close("force balance: wheel = plate + walls (vertical)", end["fplate"] + end["fwalls_y"],
+            end["fwheel"], rtol=1e-4)
+    c.true(f"the walls carry vertical friction ({end['fwalls_y']:.4g} N/m)", abs(end["fwalls_y"]) > 1e-3 * P)
+    c.true(f"left wall pushed outward (-x): {end['fleft']:.4g} N/m", end["fleft"] < -0.01 * P)
+    c.true(f"right wall pushed outward (+x): {end['fright']:.4g} N/m", end["fright"] > 0.01 * P)
+    c.close("wall forces equal and opposite", end["fleft"], -end["fright"], rtol=1e-6)
+    c.true(f"wall contacts ({end['nwalls']:g}): the ends of the two bottom A rows", end["nwalls"] == 4)
+    c.true(f"wheel contacts ({end['nwheel']:g})", 10 <= end["nwheel"] <= 12)
+    c.true(f"at rest: wheel |v| = {abs(end['wheel_v']):.3g} < 1e-4 m/s", abs(end["wheel_v"]) < 1e-4)
+    c.true("full load carried", end["phase"] == 2)
+    # every row: the same balance within the kinetic residue while the packing settles
+    for row in d:
+        if row["t"] >= 0.03:
+            c.close(f"balance at t={row['t']:.4g}", row["fplate"] + row["fwalls_y"], row["fwheel"], rtol=2e-3)
+            c.close(f"walls at t={row['t']:.4g}", row["fleft"], -row["fright"], rtol=1e-6)
+    r.cleanup()
+
+
+def mpi(args, c):
+    """Serial and mpirun -np 2 give the same history; mid-run the rank boundary moves
+    (balance) so that disks carrying rig histories migrate."""
+    v = {"n1": 1500, "steps": 1500, "every": 10}
+    s = lmptest.Run(args, "in.wheel_pack", variables=v).require_ok()
+    p = lmptest.Run(args, "in.wheel_pack", np=2, variables=dict(v, procs="1 2 1", split=0.2756)).require_ok()
+    nlocal = [l for l in p.stdout.splitlines() if l.startswith("Nlocal:")]
+    c.true(f"the rank boundary moved between the runs: {nlocal}", len(nlocal) == 2 and nlocal[0] != nlocal[1])
+    a, b = rows(s.table("pack.dat")), rows(p.table("pack.dat"))
+    c.true(f"same rows ({len(a)}, {len(b)}): 151 per run", len(a) == len(b) == 302)
+    for ra, rb in zip(a, b):
+        c.close(f"rut depth at t={ra['t']:.4g}", rb["rut_contact"], ra["rut_contact"], atol=1e-13)
+        c.close(f"wheel y at t={ra['t']:.4g}", rb["wheel_y"], ra["wheel_y"], atol=1e-13)
+        for k in ("fwheel", "fplate", "fleft", "fright", "fwalls_y"):
+            c.close(f"{k} at t={ra['t']:.4g}", rb[k], ra[k], atol=1e-9 * 700.0)
+        c.close(f"wheel contacts at t={ra['t']:.4g}", rb["nwheel"], ra["nwheel"])
+    c.true("the wheel moved (rut depth > 0.1 mm)", a[-1]["rut_contact"] > 1e-4)
+    s.cleanup()
+    p.cleanup()
+
+
+def restart(args, c):
+    """run 2N == run N + write_restart + (new lmp) read_restart + run N, with N in the
+    load ramp and N after the full load (no velocity-dependent pair damping, so that the
+    re-evaluated forces at the start of a run are exactly those of the step before).
+    Not bitwise: read_restart's run sorts the atoms at its start, so sums run in another
+    order; the tolerances are round-off (a lost history or wheel velocity is 1e-6 m)."""
+    v = {"gn": 0, "gt": 0, "every": 10}
+    ref = lmptest.Run(args, "in.wheel_pack", variables=dict(v, steps=3000)).require_ok()
+    a = {row["t"]: row for row in rows(ref.table("pack.dat"))}
+    for n in (600, 1500):
+        w = tempfile.mkdtemp(prefix="asphalt-wheel-restart-")
+        lmptest.Run(args, "in.wheel_pack", workdir=w, variables=dict(v, steps=n, phase="write")).require_ok()
+        r = lmptest.Run(args, "in.wheel_pack", workdir=w, variables=dict(v, steps=3000 - n, phase="read")).require_ok()
+        c.true(f"N={n}: the fix's state was read", "Resetting global fix info from restart file" in r.stdout
+               and "Resetting peratom fix info from restart file" in r.stdout)
+        b = rows(r.table("pack.dat"))
+        c.true(f"N={n}: rows after the restart ({len(b)})", len(b) == (3000 - n) // 10 + 1)
+        for rb in b:
+            ra = a[rb["t"]]
+            for k in ("pnow", "phase", "nwheel"):
+                c.close(f"N={n}: {k} at t={rb['t']:.4g}", rb[k], ra[k])
+            for k in ("rut_full", "rut_contact", "wheel_y"):
+                c.close(f"N={n}: {k} at t={rb['t']:.4g}", rb[k], ra[k], atol=1e-14)
+            c.close(f"N={n}: wheel_v at t={rb['t']:.4g}", rb["wheel_v"], ra["wheel_v"], rtol=1e-9, atol=1e-12)
+            for k in ("fwheel", "fplate", "fleft", "fwalls_y", "gauge_left"):
+                c.close(f"N={n}: {k} at t={rb['t']:.4g}", rb[k], ra[k], rtol=1e-9, atol=1e-12)
+        c.true(f"N={n}: the ramp continues", n >= 1000 or any(0 < rb["pnow"] < 700 for rb in b))
+        r.cleanup()
+    ref.cleanup()
+
+
+CASES = {
+    "single_static": single_static,
+    "thickness": lambda a, c: single_static(a, c, thickness=0.5),
+    "cyclic": cyclic,
+    "corner": corner,
+    "gauge": gauge,
+    "confined": confined,
+    "mpi": mpi,
+    "restart": restart,
+}
+
+if __name__ == "__main__":
+    args = lmptest.parse_args()
+    c = lmptest.Checker(f"wheel.{args.case}")
+    CASES[args.case](args, c)
+    c.finish()
