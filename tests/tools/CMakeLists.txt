@@ -1,0 +1,3 @@
+# Tests of the post-processing tools (Debian's python3 with numpy).
+add_test(NAME tools.flow_number COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_flow_number.py)
+set_tests_properties(tools.flow_number PROPERTIES LABELS "tools")
