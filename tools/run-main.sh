@@ -1,16 +1,23 @@
 #!/usr/bin/env bash
-# Set everything up (tools/setup.sh), build, and run the project's main job.
-# For now: the damping example (examples/damping) at alpha = 0 (none), 0.05 (the seed)
-# and 0.7 (the usual quasi-static value), with a summary table and a plot.
+# Set everything up (tools/setup.sh), build, and run the project's main job: a short
+# confined wheel-tracking run on a small generated AC10 sample, with a summary and plots.
+#   1. tools/make_sample.py: a 60 x 25 mm sample from the AC10 gradation (seed 1)
+#   2. examples/confined/in.confined: 0.05 s of static loading (700 N/m, 50 mm wheel)
+#   3. tools/plot_rutting.py: summary (rut depth, bonds, wall forces, wall time) + PNGs
+# The full-size scenes: examples/README.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
 tools/setup.sh
 LMP=$(cd "$BUILD_DIR" && pwd)/lmp
-OUT=examples/damping/out
+OUT=examples/demo/out
 mkdir -p "$OUT"
-for a in 0.0 0.05 0.7; do
-  echo "main: lmp -in in.damping -var alpha $a"
-  (cd "$OUT" && "$LMP" -in ../in.damping -var alpha "$a" -var out "settle_$a" -log "log_$a.lammps" -screen none)
-done
-/usr/bin/python3 tools/plot_damping.py "$OUT" 0.0 0.05 0.7
+SAMPLE=$OUT/sample_60x25_s1.data
+if [ ! -f "$SAMPLE" ]; then
+  /usr/bin/python3 tools/make_sample.py --width 0.06 --height 0.025 --seed 1 --out "$SAMPLE" --lmp "$LMP"
+fi
+start=$(date +%s)
+(cd examples/confined && "$LMP" -in in.confined -var sample "../../$SAMPLE" -var time 0.05 \
+   -var prefix "../../$OUT/demo" -log "../../$OUT/log.lammps" -screen none)
+echo "main: lmp -in examples/confined/in.confined ran in $(( $(date +%s) - start )) s"
+/usr/bin/python3 tools/plot_rutting.py "$OUT/demo" --title "confined demo (60 x 25 mm AC10 sample)"

@@ -122,3 +122,10 @@ deck_error(wheel.error.malformed_file in.wheel_error "ERROR: Fix wheel/track: .*
 deck_error(wheel.error.wheel_x in.wheel_error "ERROR: Fix wheel/track: the wheel is not above the sample: its x range" ${WHEEL_ERR} -var case 19)
 deck_error(wheel.error.plate_width in.wheel_error "ERROR: Fix wheel/track: the plate \\(0.01 m wide\\) is narrower than the sample" ${WHEEL_ERR} -var case 20)
 deck_error(wheel.error.ramp in.wheel_error "ERROR: Fix wheel/track: ramp = -1 must be >= 0" ${WHEEL_ERR} -var case 21)
+
+# --- sample generator (tools/make_sample.py; docs/sample-generation.md) -----------------
+foreach(case properties masses determinism error_monotone error_duplicate error_top
+             error_dmin error_below_threshold error_porosity error_porosity_packing
+             error_porosity_loose error_box error_args error_gradation_file)
+  deck_check(sample.${case} check_sample.py ${case} sample)
+endforeach()

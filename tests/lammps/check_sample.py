@@ -1,0 +1,235 @@
+"""Tests of the 2D sample generator tools/make_sample.py (docs/sample-generation.md).
+
+Each case runs the generator on a small 60 x 30 mm sample (about 265 disks, ~2 s) with
+our lmp for the packing step and checks the data file itself (recomputed here, not
+taken from the report) and the report:
+  properties   gradation within 0.5 %-points per sieve, porosity 0.12 +- 0.005
+               (nominal and without the overlap lenses), aggregate-aggregate and wall
+               overlaps < 2 % of the radius, every overlap < 20 % of the smaller radius,
+               types by the size rule, box = mould, report = recomputation
+  masses       read_data of the file by our lmp gives mass = rho pi r^2 per metre
+  determinism  the same seed gives a byte-identical file, another seed another one
+  error_*      each rejected input exits non-zero with its message
+"""
+
+import json
+import math
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import lmptest
+
+ROOT = os.path.abspath(os.path.join(lmptest.HERE, "..", ".."))
+TOOL = os.path.join(ROOT, "tools", "make_sample.py")
+PY = sys.executable
+W, H = 0.06, 0.03
+RHO = 2650.0
+GRAD = [(13.2, 100.0), (9.5, 95.0), (6.7, 80.0), (4.75, 66.0), (2.36, 47.0)]
+TOL_GRADATION = 0.5         # %-points per sieve
+TOL_POROSITY = 0.005
+MAX_LOCKED = 0.02           # aggregate-aggregate and wall overlap / radius
+MAX_ALL = 0.20              # any overlap / smaller radius
+
+
+def generate(args, work, name, *extra, check=True):
+    out = os.path.join(work, name)
+    cmd = [PY, TOOL, "--width", str(W), "--height", str(H), "--out", out, "--quiet",
+           "--lmp", args.lmp] + [str(e) for e in extra]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    if check and r.returncode != 0:
+        sys.stdout.write(r.stdout[-3000:])
+        sys.stderr.write(r.stderr[-3000:])
+        raise SystemExit(f"FAILED: {' '.join(cmd)} exited {r.returncode}")
+    return out, r
+
+
+def read_data(path):
+    with open(path) as f:
+        lines = f.read().splitlines()
+    box = {}
+    for l in lines:
+        p = l.split()
+        if len(p) == 4 and p[2].endswith("lo"):
+            box[p[2][0]] = (float(p[0]), float(p[1]))
+    i = lines.index("Atoms # sphere")
+    atoms = [l.split() for l in lines[i + 2:] if l.strip()]
+    rows = [(int(a[0]), int(a[1]), float(a[2]), float(a[3]), float(a[4]), float(a[5]), float(a[6]))
+            for a in atoms]
+    return box, rows
+
+
+def overlaps(rows):
+    """Pairs (i, j, overlap / smaller radius, types) and wall overlaps / radius."""
+    out = []
+    n = len(rows)
+    for a in range(n):
+        _, ta, da, _, xa, ya, _ = rows[a]
+        for b in range(a + 1, n):
+            _, tb, db, _, xb, yb, _ = rows[b]
+            s = 0.5 * (da + db)
+            dx, dy = xb - xa, yb - ya
+            if abs(dx) < s and abs(dy) < s:
+                o = s - math.hypot(dx, dy)
+                if o > 0:
+                    out.append((a, b, o / (0.5 * min(da, db)), (min(ta, tb), max(ta, tb))))
+    walls = []
+    for _, t, d, _, x, y, _ in rows:
+        r = 0.5 * d
+        walls.append(max(r - x, x + r - W, r - y, y + r - H) / r)
+    return out, walls
+
+
+def properties(args, c):
+    work = tempfile.mkdtemp(prefix="asphalt-sample-")
+    out, _ = generate(args, work, "s1.data", "--seed", 1)
+    box, rows = read_data(out)
+    with open(out[:-5] + ".report.json") as f:
+        rep = json.load(f)
+    c.close("box x", box["x"][1], W, atol=1e-15)
+    c.close("box y", box["y"][1], H, atol=1e-15)
+    c.true("box starts at 0", box["x"][0] == 0 and box["y"][0] == 0)
+    c.true("all z = 0", all(r[6] == 0 for r in rows))
+    c.true(f"ids 1..N ({len(rows)})", [r[0] for r in rows] == list(range(1, len(rows) + 1)))
+    c.true(f"a few hundred disks ({len(rows)})", 150 < len(rows) < 400)
+    # types by the size rule: 1 aggregate d >= 2.2 mm, 2 mastic 2.0 <= d < 2.2 mm
+    bad = [r for r in rows if not ((r[1] == 1 and r[2] >= 0.0022) or (r[1] == 2 and 0.002 <= r[2] < 0.0022))]
+    c.true(f"types by size (1: d >= 2.2 mm, 2: 2.0 <= d < 2.2 mm): {len(bad)} wrong", not bad)
+    c.true("no disk below 2 mm", min(r[2] for r in rows) >= 0.002)
+    c.true("no disk above the top sieve 13.2 mm", max(r[2] for r in rows) < 0.0132)
+    # gradation: % of the solid area (= mass in 2D) passing each sieve
+    area = [math.pi * r[2] ** 2 / 4 for r in rows]
+    total = sum(area)
+    for s, p in GRAD:
+        got = 100.0 * sum(a for a, r in zip(area, rows) if r[2] < s * 1e-3) / total
+        c.close(f"% passing {s} mm", got, p, atol=TOL_GRADATION)
+        rs = next(g for g in rep["gradation"] if g["sieve_mm"] == s)
+        c.close(f"report % passing {s} mm", rs["achieved_pct"], got, atol=1e-6)
+    # porosity
+    por = 1.0 - total / (W * H)
+    c.close("porosity (nominal)", por, 0.12, atol=TOL_POROSITY)
+    c.true(f"porosity without the overlap lenses {rep['porosity_exact']:.4f} in [0.12, 0.13]",
+           0.12 <= rep["porosity_exact"] <= 0.13)
+    c.close("report porosity", rep["porosity"], por, atol=1e-9)
+    # overlaps
+    ov, walls = overlaps(rows)
+    aa = max([o for _, _, o, t in ov if t == (1, 1)] + [0.0])
+    c.true(f"aggregate-aggregate overlap {aa:.4%} < {MAX_LOCKED:.0%}", aa < MAX_LOCKED)
+    c.true(f"wall overlap {max(walls):.4%} < {MAX_LOCKED:.0%}", max(walls) < MAX_LOCKED)
+    mx = max(o for _, _, o, _ in ov)
+    c.true(f"largest overlap {mx:.4%} < {MAX_ALL:.0%}", mx < MAX_ALL)
+    c.close("report largest overlap", rep["max_overlap_rel"], mx, rtol=1e-6)
+    c.close("report aggregate-aggregate overlap",
+            rep["overlap_by_category"]["aggregate-aggregate"]["max_overlap_rel"], aa, rtol=1e-6, atol=1e-12)
+    # connected, at rest: mean coordination, counts
+    z = 2.0 * len(ov) / len(rows)
+    c.close("report mean coordination", rep["mean_coordination"], z, rtol=1e-9)
+    c.true(f"mean coordination {z:.3f} >= 3.5 (a jammed packing)", z >= 3.5)
+    c.true("report counts", rep["counts"] == {"aggregate": sum(r[1] == 1 for r in rows),
+                                              "mastic": sum(r[1] == 2 for r in rows)})
+    c.true(f"report: at rest (final KE {rep['final_ke']:.3e} J/m < 1e-12)", rep["final_ke"] < 1e-12)
+    with open(out[:-5] + ".report.txt") as f:
+        txt = f.read()
+    c.true("text report has the gradation table and the overlaps",
+           "gradation" in txt and "overlap" in txt and "coordination" in txt)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def masses(args, c):
+    work = tempfile.mkdtemp(prefix="asphalt-sample-")
+    out, _ = generate(args, work, "s1.data", "--seed", 1)
+    _, rows = read_data(out)
+    deck = os.path.join(work, "in.mass")
+    with open(deck, "w") as f:
+        f.write(f"units si\ndimension 2\natom_style sphere\natom_modify map array\nboundary f f p\n"
+                f"read_data {out}\ncompute p all property/atom mass radius\n"
+                f"write_dump all custom mass.dump id type mass radius modify sort id format float %.17g\n")
+    r = subprocess.run(shlex.split(args.lmp) + ["-in", deck, "-log", "none", "-nocite"],
+                       cwd=work, capture_output=True, text=True, timeout=120)
+    c.true(f"lmp read_data exits 0 ({r.stderr[-300:]})", r.returncode == 0)
+    if r.returncode == 0:
+        with open(os.path.join(work, "mass.dump")) as f:
+            lines = f.read().splitlines()
+        i = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+        got = [[float(v) for v in l.split()] for l in lines[i + 1:] if l.strip()]
+        worst = max(abs(m - RHO * math.pi * rad * rad) / (RHO * math.pi * rad * rad) for _, _, m, rad in got)
+        c.true(f"every mass = rho pi r^2 (worst relative error {worst:.2e} < 1e-9)", worst < 1e-9)
+        c.true("radius = diameter / 2", all(abs(g[3] - 0.5 * row[2]) < 1e-15 for g, row in zip(got, rows)))
+        d2 = [g for g in got if g[3] < 0.00101]
+        c.true("a disk close to 2 mm exists", bool(d2))
+    # the 2 mm disk of the report
+    with open(out[:-5] + ".report.json") as f:
+        rep = json.load(f)
+    c.close("report: mass of a 2 mm disk", rep["mass_2mm_disk_kg_per_m"], RHO * math.pi * 1e-6, rtol=1e-12)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def determinism(args, c):
+    work = tempfile.mkdtemp(prefix="asphalt-sample-")
+    a, _ = generate(args, work, "a.data", "--seed", 7)
+    b, _ = generate(args, work, "b.data", "--seed", 7)
+    d, _ = generate(args, work, "d.data", "--seed", 8)
+    with open(a, "rb") as f1, open(b, "rb") as f2, open(d, "rb") as f3:
+        ta, tb, td = f1.read(), f2.read(), f3.read()
+    c.true("same seed: byte-identical data files", ta == tb)
+    c.true("different seed: different data files", ta != td)
+    _, ra = read_data(a)
+    _, rd = read_data(d)
+    same = sum(1 for p, q in zip(ra, rd) if abs(p[4] - q[4]) < 1e-4 and abs(p[5] - q[5]) < 1e-4)
+    c.true(f"different seed: different positions ({same} of {len(ra)} disks within 0.1 mm)",
+           same < 0.05 * len(ra))
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def _error(args, c, extra, message, grad_text=None):
+    work = tempfile.mkdtemp(prefix="asphalt-sample-")
+    extra = list(extra)
+    if grad_text is not None:
+        g = os.path.join(work, "grad.csv")
+        with open(g, "w") as f:
+            f.write(grad_text)
+        extra += ["--gradation", g]
+    out, r = generate(args, work, "e.data", *extra, check=False)
+    c.true(f"exit status non-zero (got {r.returncode})", r.returncode != 0)
+    c.true(f"message '{message}' in stderr: {r.stderr.strip()[-400:]!r}", message in r.stderr)
+    c.true("no data file written", not os.path.exists(out))
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {
+    "properties": properties,
+    "masses": masses,
+    "determinism": determinism,
+    "error_monotone": lambda a, c: _error(a, c, [], "the gradation is not monotone: 70 % passes the 4.75 mm sieve",
+                                          "13.2,100\n9.5,95\n6.7,65\n4.75,70\n2.36,47\n"),
+    "error_duplicate": lambda a, c: _error(a, c, [], "sieve 6.7 mm is listed twice",
+                                           "13.2,100\n6.7,80\n6.7,70\n2.36,47\n"),
+    "error_top": lambda a, c: _error(a, c, [], "the largest sieve (13.2 mm) must pass 100 %",
+                                     "13.2,98\n6.7,80\n2.36,47\n"),
+    "error_dmin": lambda a, c: _error(a, c, ["--dmin", "0.0025"],
+                                      "sizes below the minimum: the aggregate/mastic threshold 2.2 mm must be above"),
+    "error_below_threshold": lambda a, c: _error(a, c, [], "sizes below the minimum",
+                                                 "2.0,100\n1.18,60\n0.6,40\n"),
+    "error_porosity": lambda a, c: _error(a, c, ["--porosity", "0.04"], "porosity 0.04 is unreachable"),
+    "error_porosity_packing": lambda a, c: _error(a, c, ["--porosity", "0.09"],
+                                                  "porosity 0.09 is unreachable with small overlaps"),
+    "error_porosity_loose": lambda a, c: _error(a, c, ["--porosity", "0.18"],
+                                                "porosity 0.18 is unreachable as a packing at rest"),
+    "error_box": lambda a, c: _error(a, c, ["--height", "0.012"],
+                                     "the mould 60 x 12 mm is too small for the largest particle (13.2 mm"),
+    "error_args": lambda a, c: _error(a, c, ["--width", "-1"], "--width = -1 must be a positive number"),
+    "error_gradation_file": lambda a, c: _error(a, c, [], "expected 2 numbers", "13.2,100\n9.5,95,3\n"),
+}
+
+if __name__ == "__main__":
+    args = lmptest.parse_args()
+    c = lmptest.Checker(f"sample.{args.case}")
+    CASES[args.case](args, c)
+    c.finish()
