@@ -129,3 +129,6 @@ foreach(case properties masses determinism error_monotone error_duplicate error_
              error_porosity_loose error_box error_args error_gradation_file)
   deck_check(sample.${case} check_sample.py ${case} sample)
 endforeach()
+
+# --- the seed's scene decks on a small generated sample, serial and 2 ranks -------------
+deck_check(scene.confined check_scenes.py confined mpi scene)

@@ -1,0 +1,72 @@
+"""The seed's scene decks (examples/confined, examples/unconfined) as a user runs them:
+on a small generated sample, serial and with mpirun -np 2.  Checks that the run does
+what the rig and the law promise (the wheel carries the load, the rut grows, the walls
+push back in the confined test, nothing fails to converge) and that 2 ranks give the
+same rut-depth history."""
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import lmptest
+
+ROOT = os.path.abspath(os.path.join(lmptest.HERE, "..", ".."))
+
+
+def table(path):
+    with open(path) as f:
+        head = next(l for l in f if l.startswith("#")).lstrip("# ").split()
+    rows = []
+    with open(path) as f:
+        for l in f:
+            if l.strip() and not l.startswith("#"):
+                rows.append([float(x) for x in l.split()])
+    return {k: [r[i] for r in rows] for i, k in enumerate(head)}
+
+
+def run_deck(args, scene, work, np, sample, prefix, time="0.02"):
+    deck_dir = os.path.join(ROOT, "examples", scene)
+    cmd = [] if np == 1 else lmptest.mpi_prefix(args.mpiexec, np)
+    cmd += [*lmptest.shlex.split(args.lmp), "-in", f"in.{scene}", "-var", "sample", sample,
+            "-var", "time", time, "-var", "prefix", os.path.join(work, prefix),
+            "-log", os.path.join(work, prefix + ".log"), "-screen", "none", "-nocite"]
+    r = subprocess.run(cmd, cwd=deck_dir, capture_output=True, text=True, timeout=900)
+    if r.returncode != 0:
+        sys.stdout.write(r.stdout[-3000:] + r.stderr[-3000:])
+        raise SystemExit(f"FAILED: {' '.join(cmd)}")
+    return table(os.path.join(work, prefix + ".rut.dat"))
+
+
+def scene(args, c, name):
+    work = tempfile.mkdtemp(prefix=f"asphalt-scene-{name}-")
+    sample = os.path.join(work, "sample.data")
+    lmp = lmptest.shlex.split(args.lmp)[0]
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "make_sample.py"), "--width", "0.06",
+                    "--height", "0.025", "--seed", "3", "--out", sample, "--quiet", "--lmp", lmp],
+                   check=True, capture_output=True)
+    s = run_deck(args, name, work, 1, sample, "serial")
+    p = run_deck(args, name, work, 2, sample, "np2")
+    c.true(f"rows written ({len(s['t'])})", len(s["t"]) >= 20 and len(s["t"]) == len(p["t"]))
+    c.close("the wheel carries the 700 N/m load", s["wheel_force"][-1], 700.0, rtol=0.01)
+    c.true("the rut grows", s["rut_contact"][-1] > s["rut_contact"][len(s["t"]) // 2] > 0)
+    c.true("no return failed to converge", max(s["nonconverged"]) == 0)
+    c.true("bonds were made", s["intact"][0] > 300)
+    if name == "confined":
+        c.true("both walls push back", -s["wall_left"][-1] > 1.0 and s["wall_right"][-1] > 1.0)
+    else:
+        c.true("no wall forces without walls", max(map(abs, s["wall_left"] + s["wall_right"])) == 0.0)
+    scale = max(abs(x) for x in s["rut_contact"])
+    worst = max(abs(a - b) for a, b in zip(s["rut_contact"], p["rut_contact"]))
+    c.true(f"2 ranks: the same rut-depth history ({worst:.3g} m of {scale:.3g} m)", worst <= 1e-6 * scale)
+    c.true("2 ranks: the same bond counts", s["intact"] == p["intact"] and s["broken"] == p["broken"])
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    args = lmptest.parse_args()
+    c = lmptest.Checker(f"scene.{args.case}")
+    scene(args, c, args.case)
+    c.finish()
