@@ -96,6 +96,12 @@ deck_check(wheel.single_static check_wheel.py single_static)
 deck_check(wheel.thickness check_wheel.py thickness)
 deck_check(wheel.cyclic check_wheel.py cyclic)
 deck_check(wheel.corner check_wheel.py corner)
+deck_check(wheel.corner_thickness check_wheel.py corner_thickness)
+deck_check(wheel.start check_wheel.py start)
+deck_check(wheel.inside check_wheel.py inside)
+deck_check(wheel.kratio check_wheel.py kratio)
+deck_check(wheel.pair check_wheel.py pair)
+deck_check(wheel.full_fallback check_wheel.py full_fallback)
 deck_check(wheel.gauge check_wheel.py gauge)
 deck_check(wheel.confined check_wheel.py confined)
 deck_check(wheel.mpi check_wheel.py mpi mpi)
@@ -122,6 +128,9 @@ deck_error(wheel.error.malformed_file in.wheel_error "ERROR: Fix wheel/track: .*
 deck_error(wheel.error.wheel_x in.wheel_error "ERROR: Fix wheel/track: the wheel is not above the sample: its x range" ${WHEEL_ERR} -var case 19)
 deck_error(wheel.error.plate_width in.wheel_error "ERROR: Fix wheel/track: the plate \\(0.01 m wide\\) is narrower than the sample" ${WHEEL_ERR} -var case 20)
 deck_error(wheel.error.ramp in.wheel_error "ERROR: Fix wheel/track: ramp = -1 must be >= 0" ${WHEEL_ERR} -var case 21)
+deck_error(wheel.error.wheel_overlap in.wheel_error "ERROR: Fix wheel/track: the wheel is not above the sample: its bottom y = 0.003 is below the top of the particles under it \\(the lowest bottom that clears every particle, corners and sides included, is y = 0.0044142.*: it overlaps particles by up to 0.66666" ${WHEEL_ERR} -var case 22)
+deck_error(wheel.error.full_wait in.wheel_error "ERROR: Fix wheel/track: full/wait = 0 must be > 0" ${WHEEL_ERR} -var case 23)
+deck_error(wheel.error.pair_thickness in.wheel_pair "ERROR: Fix wheel/track: thickness = 1 differs from pair gran/vepd's thickness = 0.5" -var potdir ${PROJECT_SOURCE_DIR}/potentials -var extra "thickness 1")
 
 # --- sample generator (tools/make_sample.py; docs/sample-generation.md) -----------------
 foreach(case properties masses determinism error_monotone error_duplicate error_top
@@ -132,3 +141,4 @@ endforeach()
 
 # --- the seed's scene decks on a small generated sample, serial and 2 ranks -------------
 deck_check(scene.confined check_scenes.py confined mpi scene)
+deck_check(scene.unconfined check_scenes.py unconfined mpi scene)

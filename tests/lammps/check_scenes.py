@@ -59,7 +59,12 @@ def scene(args, c, name):
         c.true("no wall forces without walls", max(map(abs, s["wall_left"] + s["wall_right"])) == 0.0)
     scale = max(abs(x) for x in s["rut_contact"])
     worst = max(abs(a - b) for a, b in zip(s["rut_contact"], p["rut_contact"]))
-    c.true(f"2 ranks: the same rut-depth history ({worst:.3g} m of {scale:.3g} m)", worst <= 1e-6 * scale)
+    # round-off (summation order across ranks) grows: slowly in the confined mould, faster
+    # on the free sides of the unconfined sample, where contacts switch between sticking
+    # and sliding (measured: equal to 9 digits at 3 ms, 2e-4 relative after 20 ms)
+    tol = 1e-6 if name == "confined" else 1e-3
+    c.true(f"2 ranks: the same rut-depth history ({worst:.3g} m of {scale:.3g} m, tolerance {tol:g})",
+           worst <= tol * scale)
     c.true("2 ranks: the same bond counts", s["intact"] == p["intact"] and s["broken"] == p["broken"])
     if not args.keep:
         shutil.rmtree(work, ignore_errors=True)
