@@ -4,6 +4,7 @@
 #include "fix_damping_cundall.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "input.h"
 #include "memory.h"
@@ -29,6 +30,20 @@ inline double damped(double f, double v, double gamma)
   if (p > 0.0) return f * (1.0 - gamma);
   if (p < 0.0) return f * (1.0 + gamma);
   return f;
+}
+
+// The same rule with the sign of F_k v_k given (the one recorded at the last step).
+inline double damped_sign(double f, double sign, double gamma)
+{
+  return f * (1.0 - gamma * sign);
+}
+
+// sign of F_k v_k as used by damped(); UNKNOWN: not recorded yet
+constexpr double UNKNOWN = 2.0;
+inline double power_sign(double f, double v)
+{
+  const double p = f * v;
+  return (p > 0.0) ? 1.0 : ((p < 0.0) ? -1.0 : 0.0);
 }
 
 }    // namespace
@@ -85,10 +100,23 @@ FixDampingCundall::FixDampingCundall(LAMMPS *lmp, int narg, char **arg) :
                gamma_ang);
 
   respa_level_support = 1;
+
+  // the sign of F_k v_k used at the last step, per atom and component (force, torque)
+  signs = nullptr;
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  restart_peratom = 1;
+  create_attribute = 1;
+  maxexchange = NSIGN;
+  for (int i = 0; i < atom->nmax; i++) set_arrays(i);
 }
 
 FixDampingCundall::~FixDampingCundall()
 {
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(signs);
   memory->destroy(atom_scale);
 }
 
@@ -113,10 +141,14 @@ void FixDampingCundall::init()
   }
 }
 
+// When a run starts, LAMMPS re-evaluates the step's forces with the full-step velocity,
+// where inside a run this fix sees the half-step one: reuse the signs recorded when the
+// step was first computed (kept through restart files), so that `run N` twice, or a run
+// continued from a restart file, is the same run as one `run 2N`.
 void FixDampingCundall::setup(int vflag)
 {
   if (utils::strmatch(update->integrate_style, "^verlet"))
-    post_force(vflag);
+    apply(true);
   else {
     auto respa = dynamic_cast<Respa *>(update->integrate);
     respa->copy_flevel_f(ilevel_respa);
@@ -131,6 +163,11 @@ void FixDampingCundall::min_setup(int vflag)
 }
 
 void FixDampingCundall::post_force(int /*vflag*/)
+{
+  apply(false);
+}
+
+void FixDampingCundall::apply(bool resume)
 {
   const int nlocal = atom->nlocal;
   const int *const mask = atom->mask;
@@ -151,7 +188,14 @@ void FixDampingCundall::post_force(int /*vflag*/)
     if (!(mask[i] & groupbit)) continue;
     const double s = (scale_ivar >= 0) ? atom_scale[i] : type_scale[type[i]];
     const double g = MIN(gamma_lin * s, 1.0);    // a scale may not reverse the force
-    for (int k = 0; k < 3; k++) f[i][k] = damped(f[i][k], v[i][k], g);
+    for (int k = 0; k < 3; k++) {
+      if (resume && signs[i][k] != UNKNOWN) {
+        f[i][k] = damped_sign(f[i][k], signs[i][k], g);
+      } else {
+        signs[i][k] = power_sign(f[i][k], v[i][k]);
+        f[i][k] = damped(f[i][k], v[i][k], g);
+      }
+    }
   }
 
   if (gamma_ang > 0.0) {
@@ -161,9 +205,71 @@ void FixDampingCundall::post_force(int /*vflag*/)
       if (!(mask[i] & groupbit)) continue;
       const double s = (scale_ivar >= 0) ? atom_scale[i] : type_scale[type[i]];
       const double g = MIN(gamma_ang * s, 1.0);
-      for (int k = 0; k < 3; k++) t[i][k] = damped(t[i][k], w[i][k], g);
+      for (int k = 0; k < 3; k++) {
+        if (resume && signs[i][3 + k] != UNKNOWN) {
+          t[i][k] = damped_sign(t[i][k], signs[i][3 + k], g);
+        } else {
+          signs[i][3 + k] = power_sign(t[i][k], w[i][k]);
+          t[i][k] = damped(t[i][k], w[i][k], g);
+        }
+      }
     }
   }
+}
+
+// ---- per-atom signs: they move with the atoms and go into restart files
+
+void FixDampingCundall::grow_arrays(int nmax_new)
+{
+  memory->grow(signs, nmax_new, NSIGN, "damping/cundall:signs");
+}
+
+void FixDampingCundall::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < NSIGN; k++) signs[j][k] = signs[i][k];
+}
+
+void FixDampingCundall::set_arrays(int i)
+{
+  for (int k = 0; k < NSIGN; k++) signs[i][k] = UNKNOWN;
+}
+
+int FixDampingCundall::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < NSIGN; k++) buf[k] = signs[i][k];
+  return NSIGN;
+}
+
+int FixDampingCundall::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < NSIGN; k++) signs[nlocal][k] = buf[k];
+  return NSIGN;
+}
+
+int FixDampingCundall::pack_restart(int i, double *buf)
+{
+  buf[0] = NSIGN + 1;    // LAMMPS's per-atom restart layout: the count first
+  for (int k = 0; k < NSIGN; k++) buf[1 + k] = signs[i][k];
+  return NSIGN + 1;
+}
+
+void FixDampingCundall::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int n = 0; n < nth; n++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < NSIGN; k++) signs[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixDampingCundall::maxsize_restart()
+{
+  return NSIGN + 1;
+}
+
+int FixDampingCundall::size_restart(int /*nlocal*/)
+{
+  return NSIGN + 1;
 }
 
 void FixDampingCundall::post_force_respa(int vflag, int ilevel, int /*iloop*/)
@@ -178,5 +284,5 @@ void FixDampingCundall::min_post_force(int vflag)
 
 double FixDampingCundall::memory_usage()
 {
-  return (double) nmax * sizeof(double);
+  return (double) nmax * sizeof(double) + (double) atom->nmax * NSIGN * sizeof(double);
 }

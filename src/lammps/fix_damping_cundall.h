@@ -24,6 +24,15 @@ class FixDampingCundall : public Fix {
   void post_force_respa(int, int, int) override;
   void min_post_force(int) override;
   double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
 
  private:
   double gamma_lin, gamma_ang;    // fractions of |F_k| and |T_k| removed, in [0,1]
@@ -33,6 +42,9 @@ class FixDampingCundall : public Fix {
   int nmax;                        // allocated length of atom_scale
   double *atom_scale;
   int ilevel_respa;
+  static constexpr int NSIGN = 6;  // sign of F_k v_k (k = x, y, z), then of T_k omega_k
+  double **signs;                  // per atom, as used at the last step (see setup())
+  void apply(bool resume);
 };
 
 }    // namespace LAMMPS_NS

@@ -12,10 +12,17 @@
    tangential-history value per atom and surface (like fix wall/gran's history_one).
 
    The wheel is load controlled by a servo (the PFC servo-controlled wall): each step
-     v = -alpha (P(t) - F_wheel) / (K_c dt),  |v| <= vmax,   K_c = sum of kn over the
-   wheel's contacts; with no contact the wheel descends at vmax (or stays while the
-   load is off).  K_c bounds the vertical stiffness the wheel sees, so a step removes a
-   fraction <= alpha of the force error: monotone, no overshoot for alpha <= 1. */
+     v = -alpha (P(t) t - F_wheel) / (K_c dt),  |v| <= vmax,
+     K_c = sum of max(kn, kt) over the wheel's contacts;
+   with no contact the wheel descends at vmax (or stays while the load is off).  The
+   vertical stiffness of one contact is kn n_y^2 + kt n_x^2 (sticking) <= max(kn, kt),
+   and the sample behind the contacts only softens it, so K_c bounds the vertical
+   stiffness the wheel sees whatever k_ratio: a step removes a fraction <= alpha of the
+   force error: monotone, no overshoot for alpha <= 1.
+
+   Thickness: kn = 2 E t, so every force the fix applies to an atom is the force on the
+   model's slab of thickness t (as pair gran/vepd's).  The wheel carries P t on the slab;
+   `load` and every reported force are per unit thickness (N/m): slab forces / t. */
 
 #include "fix_wheel_track.h"
 
@@ -23,17 +30,20 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "force.h"
 #include "group.h"
 #include "memory.h"
 #include "update.h"
 #include "utils.h"
 
+#include "pair_gran_vepd.h"
 #include "vepd/param_file.h"
 #include "vepd/params.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -44,7 +54,7 @@ using namespace FixConst;
 namespace {
 
 constexpr double INF = std::numeric_limits<double>::infinity();
-constexpr int RESTART_VERSION = 1;
+constexpr int RESTART_VERSION = 2;    // 2: + the loading clock's base
 
 // indices into sums[]
 enum { S_WFY = 0, S_WFX, S_WN, S_KC, S_LFX, S_RFX, S_WALLFY, S_PFY, S_PN, S_WALLN, S_COUNT };
@@ -85,19 +95,28 @@ bool is_null(const char *s)
   return strcmp(s, "NULL") == 0;
 }
 
+std::string canonical_path(const std::string &p)
+{
+  std::error_code ec;
+  const auto c = std::filesystem::weakly_canonical(std::filesystem::path(p), ec);
+  return ec ? p : c.string();
+}
+
 }    // namespace
 
 /* fix ID group wheel/track file material_1 ... material_N keyword value ... */
 FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), confined(false), cyclic(false), servo_control(true), load(700.0),
     ramp(0.01), t_pass(0.0837), passes_per_min(53.0), alpha(0.05), vmax(0.05), full_tol(0.01),
-    thickness(1.0), overlap_tol(0.05), gauge_band(0.002), user_plate_y(false),
+    thickness(1.0), overlap_tol(0.05), gauge_band(0.002), full_wait(0.01), user_thickness(false),
+    user_wheel_w(false), user_wheel_h(false), warned_pair(false), warned_full(false),
+    user_plate_y(false),
     user_plate_w(false), user_wheel_x(false), user_wheel_y(false), user_gauge_y(false),
     u_plate_y(0.0), u_plate_w(0.0), u_wheel_x(0.0), u_wheel_y(0.0), u_gauge_y(0.0),
     wheel_w(0.05), wheel_h(0.05), geometry_set(false), sample_xlo(0.0), sample_xhi(0.0),
     sample_ytop(0.0), plate_y(0.0), plate_xlo(0.0), plate_xhi(0.0), wall_xlo(0.0),
-    wall_xhi(0.0), wheel_x(0.0), gauge_y(0.0), wheel_y(0.0), wheel_v(0.0), started(false),
-    t_load(0.0), y_first(0.0), full(false), y_full(0.0), load_now(0.0), gauge_step(-1),
+    wall_xhi(0.0), wheel_x(0.0), gauge_y(0.0), wheel_clear(0.0), wheel_y(0.0), wheel_v(0.0),
+    started(false), t_load(0.0), t_base(0.0), step_base(0), dt_base(0.0), y_first(0.0), full(false), y_full(0.0), load_now(0.0), gauge_step(-1),
     hist(nullptr)
 {
   for (int k = 0; k < 3; k++) user_sample[k] = false, u_sample[k] = 0.0;
@@ -125,7 +144,7 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
                                    "wheel/width", "wheel/height", "wheel/x", "wheel/y",
                                    "load",        "ramp",    "loading",    "pass",
                                    "passes/min",  "servo",   "control",    "full/tol",
-                                   "gauge",       "thickness", "overlap/tol"};
+                                   "gauge",       "thickness", "overlap/tol", "full/wait"};
   auto is_keyword = [&](const char *s) {
     for (const char *k : keywords)
       if (strcmp(s, k) == 0) return true;
@@ -196,6 +215,7 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
       const double w = num(arg[iarg + 1]);
       if (w <= 0.0) error->all(FLERR, "Fix wheel/track: {} = {} must be > 0", key, w);
       (key == "wheel/width" ? wheel_w : wheel_h) = w;
+      (key == "wheel/width" ? user_wheel_w : user_wheel_h) = true;
       iarg += 2;
     } else if (key == "wheel/x" || key == "wheel/y") {
       need(iarg, 1);
@@ -274,6 +294,7 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "thickness") {
       need(iarg, 1);
       thickness = num(arg[iarg + 1]);
+      user_thickness = true;
       if (thickness <= 0.0)
         error->all(FLERR, "Fix wheel/track: thickness = {} must be > 0", thickness);
       iarg += 2;
@@ -283,11 +304,17 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
       if (overlap_tol < 0.0)
         error->all(FLERR, "Fix wheel/track: overlap/tol = {} must be >= 0", overlap_tol);
       iarg += 2;
+    } else if (key == "full/wait") {
+      need(iarg, 1);
+      full_wait = num(arg[iarg + 1]);
+      if (full_wait <= 0.0)
+        error->all(FLERR, "Fix wheel/track: full/wait = {} must be > 0", full_wait);
+      iarg += 2;
     } else {
       error->all(FLERR,
                  "Illegal fix wheel/track keyword '{}' (keywords: mode sample plate walls "
                  "wheel/width wheel/height wheel/x wheel/y load ramp loading pass passes/min "
-                 "servo control full/tol gauge thickness overlap/tol)",
+                 "servo control full/tol full/wait gauge thickness overlap/tol)",
                  key);
     }
   }
@@ -385,6 +412,48 @@ void FixWheelTrack::init()
   if (domain->dimension != 2) error->all(FLERR, "Fix wheel/track: 3D is not supported yet");
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix wheel/track does not support run_style respa");
+  check_pair();
+  // kn = E/L A_c = E/R 2 R t = 2 E t and kt = kn/k_ratio do not depend on the radius
+  type_k.clear();
+  for (const auto &law : type_law)
+    type_k.push_back(
+        law.stiffness(vepd::contact_length_wall(1.0), vepd::contact_area_2d(1.0, thickness)));
+}
+
+/* With pair gran/vepd active: the rig's contacts must use the pair's slab thickness (its
+   default when the fix has no `thickness` keyword, an error when they differ), and should
+   use the pair's parameter file and materials (a warning when they differ). */
+void FixWheelTrack::check_pair()
+{
+  PairGranVepd *pair = PairGranVepd::find(lmp);
+  if (!pair) return;
+  const double tp = pair->thickness_2d();
+  if (!user_thickness)
+    thickness = tp;
+  else if (std::fabs(thickness - tp) > 1e-12 * tp)
+    error->all(FLERR,
+               "Fix wheel/track: thickness = {} differs from pair gran/vepd's thickness = {}: "
+               "the rig's contacts (kn = 2 E t) and the particles' would model different slabs "
+               "(omit the fix's thickness keyword to use the pair's)",
+               thickness, tp);
+  if (warned_pair || comm->me != 0) return;
+  const std::string &pp = pair->parameter_file();
+  if (!pp.empty() && canonical_path(pp) != canonical_path(param_path)) {
+    error->warning(FLERR,
+                   "Fix wheel/track: parameter file {} differs from pair gran/vepd's {}: the "
+                   "rig's wall parameters should come from the pair's file",
+                   param_path, pp);
+    warned_pair = true;
+  }
+  const auto &pm = pair->type_materials();
+  for (int i = 1; i < (int) type_material.size() && i < (int) pm.size(); i++)
+    if (!pm[i].empty() && pm[i] != type_material[i]) {
+      error->warning(FLERR,
+                     "Fix wheel/track: atom type {} is material '{}' here but '{}' in pair_coeff "
+                     "of gran/vepd",
+                     i, type_material[i], pm[i]);
+      warned_pair = true;
+    }
 }
 
 /* The rig's geometry from the keywords and, where not given, from the group's atoms. */
@@ -454,36 +523,30 @@ void FixWheelTrack::set_geometry()
     error->all(FLERR, "Fix wheel/track: the wheel [{}, {}] does not fit between the walls [{}, {}]",
                wx0, wx1, wall_xlo, wall_xhi);
 
-  // the particles under the wheel (centre within its x range): highest top and the
-  // largest overlap with the wheel's start position, in radii
-  double top = -INF, gtop;
+  // Some centre must be under the wheel.  The lowest bottom that clears every particle,
+  // corners and sides included: over the disks that reach into the wheel's x range
+  // (dx_i = |x_i - clamp(x_i, wx0, wx1)| < R_i), max of y_i + sqrt(R_i^2 - dx_i^2).
+  double loc[2] = {0.0, -INF}, glob[2];
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    if (x[i][0] < wx0 || x[i][0] > wx1) continue;
-    top = std::max(top, x[i][1] + radius[i]);
+    const double R = radius[i];
+    if (x[i][0] >= wx0 && x[i][0] <= wx1) loc[0] = 1.0;
+    const double dx = x[i][0] - std::min(std::max(x[i][0], wx0), wx1);
+    if (std::fabs(dx) >= R) continue;
+    double c = x[i][1] + std::sqrt(R * R - dx * dx);
+    // round-off: raise it to where disk_rect sees no contact with the corner
+    while (c > x[i][1] && dx * dx + (x[i][1] - c) * (x[i][1] - c) < R * R)
+      c = std::nextafter(c, INF);
+    loc[1] = std::max(loc[1], c);
   }
-  MPI_Allreduce(&top, &gtop, 1, MPI_DOUBLE, MPI_MAX, world);
-  if (gtop == -INF)
+  MPI_Allreduce(loc, glob, 2, MPI_DOUBLE, MPI_MAX, world);
+  if (glob[0] == 0.0)
     error->all(FLERR,
                "Fix wheel/track: the wheel is not above the sample: no atom of group {} has its "
                "centre under the wheel (x in [{}, {}])",
                group->names[igroup], wx0, wx1);
-  wheel_y = user_wheel_y ? u_wheel_y : gtop;
-  if (user_wheel_y) {
-    double worst = 0.0, gworst;
-    for (int i = 0; i < nlocal; i++) {
-      if (!(mask[i] & groupbit)) continue;
-      if (x[i][0] < wx0 || x[i][0] > wx1) continue;
-      worst = std::max(worst, (x[i][1] + radius[i] - wheel_y) / radius[i]);
-    }
-    MPI_Allreduce(&worst, &gworst, 1, MPI_DOUBLE, MPI_MAX, world);
-    if (gworst > overlap_tol)
-      error->all(FLERR,
-                 "Fix wheel/track: the wheel is not above the sample: its bottom y = {} is "
-                 "below the top of the particles under it ({}) by {} radii (more than "
-                 "overlap/tol = {})",
-                 wheel_y, gtop, gworst, overlap_tol);
-  }
+  wheel_clear = glob[1];
+  wheel_y = user_wheel_y ? u_wheel_y : wheel_clear;
   if (wheel_y <= plate_y)
     error->all(FLERR, "Fix wheel/track: the wheel's bottom y = {} is not above the plate y = {}",
                wheel_y, plate_y);
@@ -503,27 +566,37 @@ void FixWheelTrack::set_geometry()
                    wx0, wx1, wheel_y, wheel_h, load, gauge_y, gauge_band);
 }
 
-/* Plate and walls must not overlap the particles at the start beyond overlap/tol radii. */
+/* Plate, walls and wheel (its bottom, sides and corners, against every particle) must
+   not overlap the particles at the start beyond overlap/tol radii. */
 void FixWheelTrack::check_overlaps()
 {
   double **x = atom->x;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const Rect rects[3] = {{plate_xlo, plate_xhi, -INF, plate_y},
+  const Rect rects[4] = {{plate_xlo, plate_xhi, -INF, plate_y},
                          {-INF, wall_xlo, -INF, INF},
-                         {wall_xhi, INF, -INF, INF}};
-  double worst[3] = {0.0, 0.0, 0.0}, gworst[3];
+                         {wall_xhi, INF, -INF, INF},
+                         {wheel_x - 0.5 * wheel_w, wheel_x + 0.5 * wheel_w, wheel_y,
+                          wheel_y + wheel_h}};
+  double worst[4] = {0.0, 0.0, 0.0, 0.0}, gworst[4];
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    for (int s = 0; s < 3; s++) {
-      if (s > 0 && !confined) continue;
+    for (int s = 0; s < 4; s++) {
+      if ((s == 1 || s == 2) && !confined) continue;
       double nx, ny, ov;
       if (disk_rect(x[i][0], x[i][1], radius[i], rects[s], nx, ny, ov))
         worst[s] = std::max(worst[s], ov / radius[i]);
     }
   }
-  MPI_Allreduce(worst, gworst, 3, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(worst, gworst, 4, MPI_DOUBLE, MPI_MAX, world);
+  if (gworst[3] > overlap_tol)
+    error->all(FLERR,
+               "Fix wheel/track: the wheel is not above the sample: its bottom y = {} is below "
+               "the top of the particles under it (the lowest bottom that clears every "
+               "particle, corners and sides included, is y = {}): it overlaps particles by up "
+               "to {} radii at the start (more than overlap/tol = {})",
+               wheel_y, wheel_clear, gworst[3], overlap_tol);
   const char *names[3] = {"the bottom plate", "the left wall", "the right wall"};
   const double where[3] = {plate_y, wall_xlo, wall_xhi};
   for (int s = 0; s < 3; s++)
@@ -540,8 +613,35 @@ void FixWheelTrack::setup(int /*vflag*/)
     set_geometry();
     check_overlaps();
   }
+  // rebase the loading clock if dt changed or the step counter does not continue it
+  if (started &&
+      (update->dt != dt_base ||
+       t_base + (double) (update->ntimestep - step_base) * dt_base != t_load))
+    t_base = t_load, step_base = update->ntimestep, dt_base = update->dt;
+  gauge_step = -1;    // atoms may have moved (displace_atoms, run 0) at the same step
   contacts(false);    // forces at the start of the run; no history update (as wall/gran)
   load_now = started ? schedule(t_load) : 0.0;
+}
+
+/* fix dt/reset (or another dt change during a run): rebase the loading clock */
+void FixWheelTrack::reset_dt()
+{
+  if (started) t_base = t_load, step_base = update->ntimestep, dt_base = update->dt;
+}
+
+/* A run that applied the full load but never reached the full-load event says so. */
+void FixWheelTrack::post_run()
+{
+  if (!started || full || warned_full) return;
+  if (cyclic || t_load < ramp) return;    // cyclic: the event comes within the first pass
+  warned_full = true;
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "Fix wheel/track: at the end of the run the wheel carries {:.6g} N/m of the "
+                   "load {:.6g} N/m (full/tol = {}), {:.6g} s after the full load was applied: "
+                   "the full-load reference (outputs 1, 7, 8) is not set yet (it will be at "
+                   "full/wait = {} s at the latest)",
+                   sums[S_WFY] / thickness, load, full_tol, t_load - ramp, full_wait);
 }
 
 /* The load schedule P(t), t = loading time since the first contact. */
@@ -574,29 +674,58 @@ void FixWheelTrack::post_force(int /*vflag*/)
   if (servo_control) wheel_y += wheel_v * dt;
   contacts(true);
 
-  const double fwheel = sums[S_WFY];
+  const double fwheel = sums[S_WFY];    // on the slab of thickness t
   const bool touching = sums[S_WN] > 0.0;
-  if (started)
-    t_load += dt;
+  if (started)    // a step count, not a sum of dt: exact over any number of steps
+    t_load = t_base + (double) (update->ntimestep - step_base) * dt;
   else if (touching) {
     started = true;
-    t_load = 0.0;
+    t_load = t_base = 0.0;
+    step_base = update->ntimestep;
+    dt_base = dt;
     y_first = wheel_y;
   }
   load_now = started ? schedule(t_load) : 0.0;
 
   if (servo_control) {
     if (touching) {
-      const double v = -alpha * (load_now - fwheel) / (sums[S_KC] * dt);
+      const double v = -alpha * (load_now * thickness - fwheel) / (sums[S_KC] * dt);
       wheel_v = std::max(-vmax, std::min(vmax, v));
     } else
       wheel_v = (!started || load_now > 0.0) ? -vmax : 0.0;
   }
 
-  if (started && !full && load_now >= load && fwheel >= (1.0 - full_tol) * load) {
-    full = true;
-    y_full = wheel_y;
-    measure_gauges(gauge_ref);
+  // Full load: the full load applied and the wheel carrying (1 - full/tol) of it, or,
+  // at the latest, full/wait after the full load was first applied (static: the end of
+  // the ramp; cyclic: the start of the first pass) or at the first pass's last loaded
+  // step, with a warning (a servo lagging a creeping sample never gets there).
+  if (started && !full && load_now >= load) {
+    const bool carried = fwheel >= (1.0 - full_tol) * load * thickness;
+    const double t_applied = cyclic ? 0.0 : ramp;
+    const bool timeout = t_load >= t_applied + full_wait - 1e-6 * dt ||
+        (cyclic && schedule(t_load + dt) < load);
+    if (carried || timeout) {
+      full = true;
+      y_full = wheel_y;
+      measure_gauges(gauge_ref);
+      if (comm->me == 0) {
+        const std::string msg = fmt::format(
+            "the wheel carries {:.6g} N/m of the load {:.6g} N/m at step {} (loading time "
+            "{:.6g} s)",
+            fwheel / thickness, load, update->ntimestep, t_load);
+        if (carried)
+          utils::logmesg(lmp, "fix wheel/track: full load: {}\n", msg);
+        else
+          error->warning(FLERR,
+                         "Fix wheel/track: {}, below (1 - full/tol) = {} of it after full/wait "
+                         "= {} s{}: the full-load reference (outputs 1, 7, 8) is taken now.  A "
+                         "load-controlled wheel on a sample creeping at v lags by K_c v dt / "
+                         "alpha (here {:.3g} N/m): settle the sample, or raise servo alpha",
+                         msg, 1.0 - full_tol, full_wait,
+                         cyclic ? " or at the end of the first pass" : "",
+                         sums[S_KC] * std::fabs(wheel_v) * dt / alpha / thickness);
+      }
+    }
   }
 }
 
@@ -622,11 +751,22 @@ void FixWheelTrack::contacts(bool update_history)
   rects[WHEEL] = {wheel_x - 0.5 * wheel_w, wheel_x + 0.5 * wheel_w, wheel_y, wheel_y + wheel_h};
   const double vsurf_y[NSURF] = {0.0, 0.0, 0.0, servo_control ? wheel_v : 0.0};
 
+  // early out for the atoms far from every surface (most of a sample): the same
+  // differences as disk_rect's, so it skips only what disk_rect would reject
+  const double wx0 = rects[WHEEL].x0, wx1 = rects[WHEEL].x1;
+
   double local[S_COUNT] = {};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double R = radius[i];
+    const double px = x[i][0], py = x[i][1];
+    if (py - plate_y >= R && (!confined || (px - wall_xlo >= R && wall_xhi - px >= R)) &&
+        (wheel_y - py >= R || wx0 - px >= R || px - wx1 >= R)) {
+      if (update_history) hist[i][0] = hist[i][1] = hist[i][2] = hist[i][3] = 0.0;
+      continue;
+    }
     const vepd::LinearLaw &law = type_law[type[i] - 1];
+    const vepd::LinearStiffness &k = type_k[type[i] - 1];
     for (int s = 0; s < NSURF; s++) {
       if ((s == LEFT || s == RIGHT) && !confined) continue;
       double n[2], overlap;
@@ -638,8 +778,6 @@ void FixWheelTrack::contacts(bool update_history)
       // tangential velocity of the particle's contact point relative to the surface
       const double vt = v[i][0] * t[0] + (v[i][1] - vsurf_y[s]) * t[1] - R * omega[i][2];
       const double du = update_history ? vt * dt : 0.0;
-      const vepd::LinearStiffness k =
-          law.stiffness(vepd::contact_length_wall(R), vepd::contact_area_2d(R, thickness));
       double h = hist[i][s];
       vepd::LinearOutput out;
       law.update<1>(&h, k, overlap, &du, n, out);
@@ -664,7 +802,7 @@ void FixWheelTrack::contacts(bool update_history)
           local[S_WFY] -= fy;
           local[S_WFX] -= fx;
           local[S_WN] += 1.0;
-          local[S_KC] += k.kn;
+          local[S_KC] += std::max(k.kn, k.kt);    // bounds kn n_y^2 + kt n_x^2
           break;
       }
     }
@@ -703,13 +841,13 @@ double FixWheelTrack::compute_vector(int n)
     case RUT_CONTACT:
       return started ? y_first - wheel_y : 0.0;
     case WHEEL_FY:
-      return sums[S_WFY];
+      return sums[S_WFY] / thickness;
     case WHEEL_N:
       return sums[S_WN];
     case LEFT_FX:
-      return sums[S_LFX];
+      return sums[S_LFX] / thickness;
     case RIGHT_FX:
-      return sums[S_RFX];
+      return sums[S_RFX] / thickness;
     case GAUGE_LEFT:
     case GAUGE_RIGHT: {
       if (!full) return 0.0;
@@ -721,8 +859,20 @@ double FixWheelTrack::compute_vector(int n)
       if (!std::isfinite(gauge_now[k]) || !std::isfinite(gauge_ref[k])) return 0.0;
       return k == 0 ? gauge_ref[0] - gauge_now[0] : gauge_now[1] - gauge_ref[1];
     }
+    case OUTLINE_LEFT:
+    case OUTLINE_RIGHT: {
+      if (!geometry_set) return 0.0;
+      if (gauge_step != update->ntimestep) {    // collective: called on every rank
+        measure_gauges(gauge_now);
+        gauge_step = update->ntimestep;
+      }
+      const double e = gauge_now[n - OUTLINE_LEFT];
+      return std::isfinite(e) ? e : 0.0;
+    }
+    case TEST_TIME:
+      return started ? passes(t_load) * 60.0 / passes_per_min : 0.0;
     case PLATE_FY:
-      return sums[S_PFY];
+      return sums[S_PFY] / thickness;
     case PASSES:
       return started ? passes(t_load) : 0.0;
     case CYCLES:
@@ -736,9 +886,9 @@ double FixWheelTrack::compute_vector(int n)
     case WHEEL_V:
       return wheel_v;
     case WALLS_FY:
-      return sums[S_WALLFY];
+      return sums[S_WALLFY] / thickness;
     case WHEEL_FX:
-      return sums[S_WFX];
+      return sums[S_WFX] / thickness;
     case PLATE_N:
       return sums[S_PN];
     case WALLS_N:
@@ -775,7 +925,10 @@ void FixWheelTrack::write_restart(FILE *fp)
                          full ? 1.0 : 0.0,
                          y_full,
                          gauge_ref[0],
-                         gauge_ref[1]};
+                         gauge_ref[1],
+                         t_base,
+                         (double) step_base,
+                         dt_base};
   if (comm->me == 0) {
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
@@ -786,9 +939,10 @@ void FixWheelTrack::write_restart(FILE *fp)
 void FixWheelTrack::restart(char *buf)
 {
   const auto *list = reinterpret_cast<const double *>(buf);
-  if ((int) list[0] != RESTART_VERSION)
-    error->all(FLERR, "Fix wheel/track: restart data of version {} (this build reads {})",
-               (int) list[0], RESTART_VERSION);
+  const int version = (int) list[0];
+  if (version != 1 && version != RESTART_VERSION)
+    error->all(FLERR, "Fix wheel/track: restart data of version {} (this build reads 1 to {})",
+               version, RESTART_VERSION);
   int m = 1;
   geometry_set = list[m++] != 0.0;
   sample_xlo = list[m++];
@@ -800,6 +954,7 @@ void FixWheelTrack::restart(char *buf)
   wall_xlo = list[m++];
   wall_xhi = list[m++];
   wheel_x = list[m++];
+  const double cmd_w = wheel_w, cmd_h = wheel_h;
   wheel_w = list[m++];
   wheel_h = list[m++];
   gauge_y = list[m++];
@@ -812,13 +967,23 @@ void FixWheelTrack::restart(char *buf)
   y_full = list[m++];
   gauge_ref[0] = list[m++];
   gauge_ref[1] = list[m++];
+  if (version >= 2) {
+    t_base = list[m++];
+    step_base = (bigint) list[m++];
+    dt_base = list[m++];
+  } else
+    dt_base = -1.0;    // version 1: rebased at the setup
   const bool user_geometry = user_sample[0] || user_sample[1] || user_sample[2] ||
       user_plate_y || user_plate_w || user_walls[0] || user_walls[1] || user_wheel_x ||
-      user_wheel_y || user_gauge_y;
+      user_wheel_y || user_gauge_y || user_wheel_w || user_wheel_h;
   if (geometry_set && user_geometry && comm->me == 0)
     error->warning(FLERR,
                    "Fix wheel/track: the rig's geometry and the wheel's state come from the "
-                   "restart file; the geometry keywords of this command are ignored");
+                   "restart file; the geometry keywords of this command are ignored{}",
+                   (user_wheel_w && cmd_w != wheel_w) || (user_wheel_h && cmd_h != wheel_h)
+                       ? fmt::format(" (the wheel is {} m wide and {} m high, not {} and {})",
+                                     wheel_w, wheel_h, cmd_w, cmd_h)
+                       : std::string());
 }
 
 /* ---- per-atom tangential history (as fix wall/gran: migrates, sorts, restarts) ---- */

@@ -23,6 +23,8 @@ class FixWheelTrack : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  void post_run() override;
+  void reset_dt() override;
   double compute_vector(int) override;
 
   void write_restart(FILE *) override;
@@ -41,23 +43,32 @@ class FixWheelTrack : public Fix {
 
   // the rig's surfaces; each has one tangential-history slot per atom
   enum Surface { PLATE = 0, LEFT = 1, RIGHT = 2, WHEEL = 3, NSURF = 4 };
-  // the global vector (0-based here, 1-based in f_ID[n]); see the doc page
+  // the global vector (0-based here, 1-based in f_ID[n]); see the doc page.  Append new
+  // outputs at the end: decks use the indices.
   enum Output {
     RUT_FULL = 0, RUT_CONTACT, WHEEL_FY, WHEEL_N, LEFT_FX, RIGHT_FX, GAUGE_LEFT, GAUGE_RIGHT,
     PLATE_FY, PASSES, CYCLES, LOAD_TIME, LOAD_NOW, WHEEL_Y, WHEEL_V, WALLS_FY, WHEEL_FX,
-    PLATE_N, WALLS_N, PHASE, NOUT
+    PLATE_N, WALLS_N, PHASE,
+    TEST_TIME,                     // 21: laboratory test time N * 60 / passes_per_min (Fig. 7)
+    OUTLINE_LEFT, OUTLINE_RIGHT,   // 22, 23: the sample's outline at the gauge height (absolute x)
+    NOUT
   };
 
  private:
   // ---- command ----
   std::string param_path;
   std::vector<std::string> type_material;    // 1..ntypes
-  std::vector<vepd::LinearLaw> type_law;     // 1..ntypes (index 0: unused copy)
+  std::vector<vepd::LinearLaw> type_law;     // index type-1 (types 1..ntypes)
+  std::vector<vepd::LinearStiffness> type_k; // index type-1: kn = 2 E t, kt (set in init)
   bool confined;
   bool cyclic;
   bool servo_control;                        // false: control fixed (the wheel never moves)
   double load, ramp, t_pass, passes_per_min, alpha, vmax, full_tol, thickness, overlap_tol;
   double gauge_band;
+  double full_wait;                          // full load declared at latest this long after applied
+  bool user_thickness;                       // false: thickness from pair gran/vepd if active
+  bool user_wheel_w, user_wheel_h;
+  bool warned_pair, warned_full;
   // user geometry (set flags: false = default from the atoms at the first setup)
   bool user_sample[3], user_plate_y, user_plate_w, user_walls[2], user_wheel_x, user_wheel_y,
       user_gauge_y;
@@ -71,11 +82,15 @@ class FixWheelTrack : public Fix {
   double wall_xlo, wall_xhi;
   double wheel_x;
   double gauge_y;
+  double wheel_clear;    // lowest wheel bottom that clears every particle (first setup only)
 
   // ---- wheel state (global restart) ----
   double wheel_y, wheel_v;    // bottom face, vertical velocity
   bool started;               // the wheel has touched the sample: the loading clock runs
   double t_load;              // loading time since the first contact
+  double t_base;              // t_load = t_base + (ntimestep - step_base) dt_base: an exact
+  bigint step_base;           //   clock, rebased when dt changes (reset_dt) or the step
+  double dt_base;             //   counter does not continue (reset_timestep)
   double y_first;             // wheel bottom at the first contact
   bool full;                  // the wheel has carried the full load
   double y_full;              // wheel bottom when it first carried the full load
@@ -94,6 +109,7 @@ class FixWheelTrack : public Fix {
   void set_geometry();
   void check_overlaps();
   double schedule(double t) const;
+  void check_pair();
   double passes(double t) const;
   void contacts(bool update_history);
   void measure_gauges(double edges[2]);

@@ -43,6 +43,10 @@ class PairGranVepd : public Pair {
 
   // ---- for the computes (compute vepd/bonds, vepd/atom, vepd/local)
   static PairGranVepd *find(class LAMMPS *);    // the active gran/vepd, or nullptr
+  // settings other styles must agree with (fix wheel/track)
+  double thickness_2d() const { return thickness; }
+  const std::string &parameter_file() const { return param_path; }
+  const std::vector<std::string> &type_materials() const { return type_material; }
   enum { LINEAR = 0, VEPD = 1 };
   struct Category {
     std::string name;    // "matA-matB"

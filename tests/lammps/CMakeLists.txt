@@ -142,3 +142,4 @@ endforeach()
 # --- the seed's scene decks on a small generated sample, serial and 2 ranks -------------
 deck_check(scene.confined check_scenes.py confined mpi scene)
 deck_check(scene.unconfined check_scenes.py unconfined mpi scene)
+deck_check(scene.resume check_scenes.py resume scene)

@@ -26,12 +26,12 @@ def table(path):
     return {k: [r[i] for r in rows] for i, k in enumerate(head)}
 
 
-def run_deck(args, scene, work, np, sample, prefix, time="0.02"):
+def run_deck(args, scene, work, np, sample, prefix, time="0.02", extra=()):
     deck_dir = os.path.join(ROOT, "examples", scene)
     cmd = [] if np == 1 else lmptest.mpi_prefix(args.mpiexec, np)
     cmd += [*lmptest.shlex.split(args.lmp), "-in", f"in.{scene}", "-var", "sample", sample,
             "-var", "time", time, "-var", "prefix", os.path.join(work, prefix),
-            "-log", os.path.join(work, prefix + ".log"), "-screen", "none", "-nocite"]
+            "-log", os.path.join(work, prefix + ".log"), "-screen", "none", "-nocite", *extra]
     r = subprocess.run(cmd, cwd=deck_dir, capture_output=True, text=True, timeout=900)
     if r.returncode != 0:
         sys.stdout.write(r.stdout[-3000:] + r.stderr[-3000:])
@@ -39,13 +39,38 @@ def run_deck(args, scene, work, np, sample, prefix, time="0.02"):
     return table(os.path.join(work, prefix + ".rut.dat"))
 
 
-def scene(args, c, name):
-    work = tempfile.mkdtemp(prefix=f"asphalt-scene-{name}-")
+def make_sample(args, work):
     sample = os.path.join(work, "sample.data")
     lmp = lmptest.shlex.split(args.lmp)[0]
     subprocess.run([sys.executable, os.path.join(ROOT, "tools", "make_sample.py"), "--width", "0.06",
                     "--height", "0.025", "--seed", "3", "--out", sample, "--quiet", "--lmp", lmp],
                    check=True, capture_output=True)
+    return sample
+
+
+def resume(args, c):
+    """A run stopped after 12 000 steps and resumed from its restart file at 10 000
+    (-var resume yes) continues the same run: the same rows, none missing or twice, the
+    same values as the run that was not interrupted."""
+    work = tempfile.mkdtemp(prefix="asphalt-scene-resume-")
+    sample = make_sample(args, work)
+    a = run_deck(args, "confined", work, 1, sample, "whole", time="0.02")
+    run_deck(args, "confined", work, 1, sample, "parts", time="0.012", extra=("-var", "restart", "5000"))
+    b = run_deck(args, "confined", work, 1, sample, "parts", time="0.02",
+                 extra=("-var", "restart", "5000", "-var", "resume", "yes"))
+    c.true(f"the same steps, none missing or twice ({len(b['step'])} rows)", b["step"] == a["step"])
+    for k in ("rut_contact", "wheel_force", "wall_left", "wall_right", "intact", "damaged_ve"):
+        scale = max(abs(x) for x in a[k]) or 1.0
+        worst = max(abs(x - y) for x, y in zip(a[k], b[k]))
+        c.true(f"resumed {k} as uninterrupted ({worst:.3g} of {scale:.3g})", worst <= 1e-9 * scale)
+    c.true("the resumed part moved on", b["rut_contact"][-1] > b["rut_contact"][len(b["step"]) // 2])
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def scene(args, c, name):
+    work = tempfile.mkdtemp(prefix=f"asphalt-scene-{name}-")
+    sample = make_sample(args, work)
     s = run_deck(args, name, work, 1, sample, "serial")
     p = run_deck(args, name, work, 2, sample, "np2")
     c.true(f"rows written ({len(s['t'])})", len(s["t"]) >= 20 and len(s["t"]) == len(p["t"]))
@@ -73,5 +98,8 @@ def scene(args, c, name):
 if __name__ == "__main__":
     args = lmptest.parse_args()
     c = lmptest.Checker(f"scene.{args.case}")
-    scene(args, c, args.case)
+    if args.case == "resume":
+        resume(args, c)
+    else:
+        scene(args, c, args.case)
     c.finish()

@@ -29,7 +29,9 @@ def single_static(args, c, thickness=1.0):
     r = lmptest.Run(args, "in.wheel_single", variables={"extra": extra}).require_ok()
     d = rows(r.table("single.dat"))
     kn = kn_wall(E_WALL, R, thickness)
-    delta = P / kn
+    # `load` is per unit thickness: the wheel carries P t on the slab of thickness t,
+    # whose contacts have kn = 2 E t; reported forces are per unit thickness
+    delta = P * thickness / kn
     end = d[-1]
     # static overlaps: wheel-disk and disk-plate, each load / kn (plate at y = 0)
     c.close("disk-plate overlap R - y = P/kn", R - end["y1"], delta, rtol=1e-6)
@@ -41,6 +43,16 @@ def single_static(args, c, thickness=1.0):
     c.true(f"wheel at rest: |v| = {abs(end['wheel_v']):.3g} m/s < 1e-9", abs(end["wheel_v"]) < 1e-9)
     c.true(f"disk at rest: |vy| = {abs(end['vy1']):.3g} m/s < 1e-9", abs(end["vy1"]) < 1e-9)
     c.close("no net force on the disk", end["fy1"], 0.0, atol=1e-6 * P)
+    # the loading clock is a step count: exactly (step - first contact step) * dt
+    n0 = {round(row["t"] / dt) - round(row["tload"] / dt) for row in d if row["phase"] > 0}
+    c.true(f"one first-contact step ({n0})", len(n0) == 1)
+    n0 = n0.pop()
+    for row in d:
+        if row["phase"] > 0:
+            c.close(f"loading time at t={row['t']:.6g} = (step - n0) dt exactly", row["tload"],
+                    (round(row["t"] / dt) - n0) * dt)
+        c.close(f"laboratory test time at t={row['t']:.6g} = N 60/53 s", row["test_time"],
+                row["passes"] * 60.0 / PASSES_PER_MIN, rtol=1e-12)
     # the schedule: a linear ramp from the first contact, then constant
     for row in d:
         want = P * min(1.0, row["tload"] / ramp) if row["phase"] > 0 else 0.0
@@ -94,6 +106,8 @@ def cyclic(args, c):
         on = m < round(tp / dt)
         c.close(f"applied load at step {n} of the loading", row["pnow"], P if on else 0.0)
         c.close(f"passes at step {n}", row["passes"], k + min(m * dt, tp) / tp, rtol=1e-9, atol=1e-12)
+        c.close(f"laboratory test time at step {n}", row["test_time"], row["passes"] * 60.0 / ppm,
+                rtol=1e-12, atol=1e-15)
     # on for exactly the pass time at the period: runs of "on" rows
     runs, cur, start = [], None, 0
     for i, row in enumerate(loaded):
@@ -127,16 +141,17 @@ def cyclic(args, c):
 
 # --- the wheel is a rectangle ----------------------------------------------------------
 
-def corner(args, c):
+def corner(args, c, thickness=1.0):
     """Forces of the held wheel on four held disks (in.wheel_corner): corners push along
     corner -> centre with the overlap with the corner point; faces along their normals;
-    friction grows by kt |vt| dt a step up to mu Fn; torque -R Fs."""
+    friction grows by kt |vt| dt a step up to mu Fn; torque -R Fs.  With thickness t the
+    atoms get the slab's forces (kn = 2 E t) and the fix reports them per unit thickness."""
     R, yw, dt = 0.002, 0.01, 1.0e-5
     E, kr, mu = 1.0e5, 2.4, 0.5                  # param_files/linear_only.vepd, wall grain
-    kn = kn_wall(E, R)
+    kn = kn_wall(E, R, thickness)
     kt = kn / kr
     pfile = os.path.join(lmptest.HERE, "param_files", "linear_only.vepd")
-    r = lmptest.Run(args, "in.wheel_corner", variables={"pfile": pfile}).require_ok()
+    r = lmptest.Run(args, "in.wheel_corner", variables={"pfile": pfile, "thick": thickness}).require_ok()
     d = rows(r.table("corner.dat"))
     c.true(f"rows ({len(d)})", len(d) == 41)
     # corner points and the disks' centres (as in the deck)
@@ -149,9 +164,10 @@ def corner(args, c):
         dist = math.hypot(dx, dy)
         fn = kn * (R - dist)
         fcorner.append((fn * dx / dist, fn * dy / dist))
-    # what an infinite bottom face (a line) would give atom 1, to show the test discriminates
+    # what an infinite bottom face (a line) would give atom 1: the fix's force is not that
     line_fy = -kn * (R - (yw - p1[1]))
-    c.true("the corner force differs from an infinite face's", abs(fcorner[0][1] - line_fy) > 0.5 * abs(line_fy))
+    c.true(f"atom 1's force ({d[0]['fy1']:.4g}) differs from an infinite face's ({line_fy:.4g})",
+           abs(d[0]["fy1"] - line_fy) > 0.5 * abs(line_fy))
     f3 = kn * (R - 0.0012)                       # right face, normal +x
     f4 = kn * (R - 0.0018)                       # bottom face, normal -y
     for row in d:
@@ -171,10 +187,10 @@ def corner(args, c):
         c.close(f"step {s}: atom 4 fx (friction)", row["fx4"], fs4, rtol=1e-9, atol=1e-12)
         c.close(f"step {s}: atom 4 torque", row["tz4"], -R * fs4, rtol=1e-9, atol=1e-15)
         c.close(f"step {s}: four wheel contacts", row["nwheel"], 4)
-        c.close(f"step {s}: wheel force = -sum of the disks' fy",
-                row["fwheel"], -(row["fy1"] + row["fy2"] + row["fy3"] + row["fy4"]), rtol=1e-12)
-        c.close(f"step {s}: wheel horizontal force = -sum of the disks' fx",
-                row["fwheel_x"], -(row["fx1"] + row["fx2"] + row["fx3"] + row["fx4"]), rtol=1e-12)
+        c.close(f"step {s}: wheel force = -sum of the disks' fy / t",
+                row["fwheel"], -(row["fy1"] + row["fy2"] + row["fy3"] + row["fy4"]) / thickness, rtol=1e-12)
+        c.close(f"step {s}: wheel horizontal force = -sum of the disks' fx / t",
+                row["fwheel_x"], -(row["fx1"] + row["fx2"] + row["fx3"] + row["fx4"]) / thickness, rtol=1e-12)
     c.true("atom 4 slides by the end", abs(d[-1]["fx4"]) == mu * f4 or
            abs(abs(d[-1]["fx4"]) - mu * f4) < 1e-9 * f4)
     c.true("atom 4 sticks at first", abs(d[5]["fx4"]) < mu * f4)
@@ -183,20 +199,155 @@ def corner(args, c):
 
 def gauge(args, c):
     """Lateral deformation (in.wheel_gauge): the outermost disk edge within the gauge band,
-    relative to its position when the wheel first carries the full load."""
-    v = 0.01
+    relative to its position when the wheel first carries the full load (the step at which
+    the phase becomes 2); the absolute outline (outputs 22, 23)."""
+    v, R, band, yg = 0.01, 0.0015, 0.0005, 0.005
     r = lmptest.Run(args, "in.wheel_gauge").require_ok()
     d = rows(r.table("gauge.dat"))
+    c.true(f"every step printed ({len(d)})", len(d) == 6001)
     full = [row for row in d if row["phase"] == 2]
     before = [row for row in d if row["phase"] < 2]
     c.true("the wheel carries the full load", len(full) > 10 and len(before) > 2)
     c.true("0 before the full load", all(row["gauge_left"] == 0 and row["gauge_right"] == 0 for row in before))
-    # t_full from the first samples (outward at v on both sides, atom 4 ignored)
-    tf = full[0]["t"] - full[0]["gauge_left"] / v
-    c.true(f"full load reached after the ramp (t = {tf:.5g})", 0.01 <= tf <= full[0]["t"])
+    tf = full[0]["t"]    # the step of the full-load event: the gauges' reference
+    c.true(f"full load reached after the ramp (t = {tf:.5g})", tf >= 0.01)
+    c.close("the first full-load row is the reference (0)", full[0]["gauge_left"], 0.0, atol=1e-15)
     for row in full:
         c.close(f"left gauge at t={row['t']:.5g}", row["gauge_left"], v * (row["t"] - tf), rtol=1e-9, atol=1e-14)
         c.close(f"right gauge at t={row['t']:.5g}", row["gauge_right"], v * (row["t"] - tf), rtol=1e-9, atol=1e-14)
+    # the outline: atom 2 centred on the gauge line (edge x2 - R); atom 3's centre 0.5 R above
+    # the band (chord sqrt(R^2 - (R/2)^2)); atom 4 (further out, above the band) ignored
+    chord = math.sqrt(R * R - (0.5 * R) ** 2)
+    for row in d:
+        c.close(f"left outline at t={row['t']:.5g}", row["outline_left"], row["x2"] - R, rtol=1e-12)
+        c.close(f"right outline at t={row['t']:.5g}", row["outline_right"], row["x3"] + chord, rtol=1e-12)
+        c.close(f"atom 2 at t={row['t']:.5g}", row["x2"], -0.027 - v * row["t"], rtol=1e-9)
+    after = [l.split()[1:] for l in r.stdout.splitlines() if l.startswith("AFTER ")]
+    c.true("printed after displace_atoms + run 0", len(after) == 1)
+    if after:
+        g8, o23, x3 = map(float, after[0])
+        c.close("right gauge after displace_atoms 1 mm + run 0 (not the cached value)", g8,
+                d[-1]["gauge_right"] + 0.001, rtol=1e-9)
+        c.close("right outline after displace_atoms + run 0", o23, x3 + chord, rtol=1e-12)
+    r.cleanup()
+
+
+
+def start(args, c):
+    """The wheel's default start height clears every particle, corners and sides included
+    (in.wheel_start): the lowest bottom over the disks reaching into its x range."""
+    r = lmptest.Run(args, "in.wheel_start").require_ok()
+    line = [l.split()[1:] for l in r.stdout.splitlines() if l.startswith("START ")]
+    c.true("printed", len(line) == 1)
+    wy, nw, fw, phase, fx2, fy2, fx3, fy3 = map(float, line[0])
+    clear = max(0.003, 0.0025 + math.sqrt(0.0015**2 - 0.0005**2), 0.002 + math.sqrt(0.002**2 - 0.0015**2))
+    c.close("start height = y2 + sqrt(R2^2 - dx2^2) (atom 2 beside the corner)", wy,
+            0.0025 + math.sqrt(0.0015**2 - 0.0005**2), rtol=1e-12)
+    c.close("start height = max over the disks", wy, clear, rtol=1e-12)
+    c.true(f"no wheel contact at the start ({nw:g}, {fw:g} N/m, phase {phase:g})",
+           nw == 0 and fw == 0 and phase == 0)
+    c.true(f"no force on the disks beside the wheel ({fx2:g} {fy2:g} {fx3:g} {fy3:g})",
+           fx2 == fy2 == fx3 == fy3 == 0.0)
+    r.cleanup()
+
+
+def inside(args, c):
+    """Centres inside the wheel, the plate or a wall leave through the nearest face, with the
+    overlap R + depth (in.wheel_inside)."""
+    R, kn = 0.002, kn_wall(1.0e5, 0.002)
+    pfile = os.path.join(lmptest.HERE, "param_files", "linear_only.vepd")
+    r = lmptest.Run(args, "in.wheel_inside", variables={"pfile": pfile}).require_ok()
+    line = [l.split()[1:] for l in r.stdout.splitlines() if l.startswith("INSIDE ")]
+    c.true("printed", len(line) == 1)
+    f = list(map(float, line[0]))
+    want = [(0.0, -kn * (R + 0.0003)),     # atom 1: the wheel's bottom face, normal -y
+            (kn * (R + 0.0004), 0.0),      # atom 2: the wheel's right side, normal +x
+            (0.0, kn * (R + 0.0002)),      # atom 3: the plate's top face, normal +y
+            (kn * (R + 0.00025), 0.0)]     # atom 4: the left wall's face, normal +x
+    for k, (fx, fy) in enumerate(want):
+        c.close(f"atom {k + 1} fx", f[2 * k], fx, rtol=1e-9, atol=1e-9)
+        c.close(f"atom {k + 1} fy", f[2 * k + 1], fy, rtol=1e-9, atol=1e-9)
+    c.true(f"contacts: wheel 2, plate 1, walls 1 ({f[8]:g} {f[9]:g} {f[10]:g})",
+           f[8] == 2 and f[9] == 1 and f[10] == 1)
+    r.cleanup()
+
+
+def kratio(args, c):
+    """K_c bounds the vertical stiffness of a sticking side contact with kt > kn (wall
+    k_ratio 0.1): the force approaches the load monotonically, without overshoot, and
+    settles (in.wheel_kratio, alpha 0.3)."""
+    P = 70.0
+    w = tempfile.mkdtemp(prefix="asphalt-wheel-kratio-")
+    with open(os.path.join(w, "kratio.vepd"), "w") as f:
+        f.write("asphalt-dem-parameters 1\nunits si\nmaterial grain\n  density 2650\nend\n"
+                "linear grain grain\n  E 1.0e5\n  k_ratio 2.4\n  mu 0.5\nend\n"
+                "wall grain\n  E 1.0e5\n  k_ratio 0.1\n  mu 0.9\nend\n")
+    r = lmptest.Run(args, "in.wheel_kratio", workdir=w).require_ok()
+    d = rows(r.table("kratio.dat"))
+    c.true(f"one wheel contact throughout", all(row["nwheel"] == 1 for row in d[1:]))
+    fmax = max(row["fwheel"] for row in d)
+    c.true(f"no force overshoot: max F - P = {fmax - P:.3g} N/m <= 1e-9 P", fmax <= P * (1 + 1e-9))
+    up = all(b["fwheel"] >= a["fwheel"] - 1e-9 * P for a, b in zip(d, d[1:]))
+    c.true("the force rises monotonically", up)
+    c.close("settled at the load", d[-1]["fwheel"], P, rtol=1e-9)
+    c.true(f"wheel at rest ({d[-1]['wheel_v']:.3g} m/s)", abs(d[-1]["wheel_v"]) < 1e-12)
+    r.cleanup()
+
+
+def pair(args, c):
+    """With pair gran/vepd: the fix takes the pair's thickness (kn = 2 E t on the atoms,
+    forces reported per unit thickness) and warns on another parameter file or material."""
+    E, R, ov = E_WALL, 0.0015, 0.0001
+    r = lmptest.Run(args, "in.wheel_pair", variables={"tpair": 0.5}).require_ok()
+    line = [l.split()[1:] for l in r.stdout.splitlines() if l.startswith("PAIR ")]
+    c.true("printed", len(line) == 1)
+    fy, fplate, nplate = map(float, line[0])
+    c.close("the atom gets kn(t = 0.5) * overlap (the pair's thickness)", fy, kn_wall(E, R, 0.5) * ov, rtol=1e-9)
+    c.close("plate reaction per unit thickness = fy / t", fplate, fy / 0.5, rtol=1e-12)
+    c.true("no warning with the pair's file and materials", "WARNING" not in r.stdout)
+    r.cleanup()
+    # the same file under another name, and another material: warnings
+    w = tempfile.mkdtemp(prefix="asphalt-wheel-pair-")
+    src = os.path.join(lmptest.HERE, "..", "..", "potentials", "AC10.vepd")
+    with open(src) as f, open(os.path.join(w, "copy.vepd"), "w") as g:
+        g.write(f.read())
+    r = lmptest.Run(args, "in.wheel_pair", workdir=w, variables={"pfile": "copy.vepd"}).require_ok()
+    c.true("warning: another parameter file",
+           "WARNING: Fix wheel/track: parameter file copy.vepd differs from pair gran/vepd's" in r.stdout)
+    r.cleanup()
+    r = lmptest.Run(args, "in.wheel_pair", variables={"fmat": "mastic"}).require_ok()
+    c.true("warning: another material",
+           "WARNING: Fix wheel/track: atom type 1 is material 'mastic' here but 'aggregate'" in r.stdout)
+    r.cleanup()
+
+
+def full_fallback(args, c):
+    """An unconfined packing creeps under the wheel so fast that the proportional servo never
+    reaches (1 - full/tol) of the load: the full-load event comes full/wait after the load
+    is fully applied, with a warning; a run that ends before it says so."""
+    ramp, wait, dt = 0.01, 0.01, 1.0e-5
+    r = lmptest.Run(args, "in.wheel_pack", variables={"mode": "unconfined", "steps": 2500, "every": 10}).require_ok()
+    d = rows(r.table("pack.dat"))
+    first = next(row for row in d if row["phase"] > 0)
+    full = [row for row in d if row["phase"] == 2]
+    c.true("the wheel is declared to carry the full load", len(full) > 0)
+    c.true("... with a warning that says why",
+           "WARNING: Fix wheel/track: the wheel carries" in r.stdout and "after full/wait = 0.01 s" in r.stdout)
+    c.true(f"... below (1 - full/tol) of the load when declared ({full[0]['fwheel']:.5g} N/m)",
+           full and full[0]["fwheel"] < 0.99 * 700.0)
+    t0 = d[0]["t"]
+    # the first contact is at the first step; the event at ramp + full/wait of loading time
+    tl = [row["t"] - t0 for row in full]
+    c.true(f"declared at ramp + full/wait ({tl[0] if tl else None})",
+           full and ramp + wait - dt <= tl[0] <= ramp + wait + 10 * dt and
+           all(row["phase"] < 2 for row in d if row["t"] - t0 < ramp + wait - 2 * dt))
+    yfull = [row["rut_full"] + row["wheel_y"] for row in full]
+    c.true("rut depth since full load = y_full - y_wheel (y_full fixed)", max(yfull) - min(yfull) < 1e-15)
+    c.true("the gauges move from their reference", abs(full[-1]["gauge_left"]) > 0 and abs(full[-1]["gauge_right"]) > 0)
+    r.cleanup()
+    r = lmptest.Run(args, "in.wheel_pack", variables={"mode": "unconfined", "steps": 1500, "every": 100}).require_ok()
+    c.true("a run that ends before the full-load event warns at its end",
+           "WARNING: Fix wheel/track: at the end of the run the wheel carries" in r.stdout)
     r.cleanup()
 
 
@@ -248,6 +399,23 @@ def mpi(args, c):
     c.true("the wheel moved (rut depth > 0.1 mm)", a[-1]["rut_contact"] > 1e-4)
     s.cleanup()
     p.cleanup()
+    # unconfined, load 150: the collective paths of the full-load event (here at full/wait,
+    # t = 0.02 s) and the gauges; the collapsing packing amplifies round-off beyond ~0.023 s
+    v = {"mode": "unconfined", "extra": "load 150", "steps": 2250, "every": 10}
+    s = lmptest.Run(args, "in.wheel_pack", variables=v).require_ok()
+    p = lmptest.Run(args, "in.wheel_pack", np=2, variables=dict(v, procs="1 2 1")).require_ok()
+    a, b = rows(s.table("pack.dat")), rows(p.table("pack.dat"))
+    c.true(f"unconfined: same rows ({len(a)}, {len(b)})", len(a) == len(b) == 226)
+    for ra, rb in zip(a, b):
+        c.close(f"unconfined: phase at t={ra['t']:.4g}", rb["phase"], ra["phase"])
+        for k in ("rut_full", "rut_contact", "wheel_y", "gauge_left", "gauge_right"):
+            c.close(f"unconfined: {k} at t={ra['t']:.4g}", rb[k], ra[k], atol=1e-12)
+        c.close(f"unconfined: fwheel at t={ra['t']:.4g}", rb["fwheel"], ra["fwheel"], atol=1e-9 * 150.0)
+    c.true("unconfined: full load carried", a[-1]["phase"] == 2)
+    c.true(f"unconfined: the gauges moved ({a[-1]['gauge_left']:.3g}, {a[-1]['gauge_right']:.3g} m)",
+           abs(a[-1]["gauge_left"]) > 1e-7 and abs(a[-1]["gauge_right"]) > 1e-7)
+    s.cleanup()
+    p.cleanup()
 
 
 def restart(args, c):
@@ -262,7 +430,13 @@ def restart(args, c):
     for n in (600, 1500):
         w = tempfile.mkdtemp(prefix="asphalt-wheel-restart-")
         lmptest.Run(args, "in.wheel_pack", workdir=w, variables=dict(v, steps=n, phase="write")).require_ok()
-        r = lmptest.Run(args, "in.wheel_pack", workdir=w, variables=dict(v, steps=3000 - n, phase="read")).require_ok()
+        extra = "full/tol 0.01 wheel/width 0.04" if n == 1500 else "full/tol 0.01"
+        r = lmptest.Run(args, "in.wheel_pack", workdir=w,
+                        variables=dict(v, steps=3000 - n, phase="read", extra=extra)).require_ok()
+        if n == 1500:
+            c.true("a wheel/width given after read_restart is ignored, with a warning",
+                   "WARNING: Fix wheel/track: the rig's geometry and the wheel's state come from the restart"
+                   in r.stdout and "the wheel is 0.05 m wide" in r.stdout)
         c.true(f"N={n}: the fix's state was read", "Resetting global fix info from restart file" in r.stdout
                and "Resetting peratom fix info from restart file" in r.stdout)
         b = rows(r.table("pack.dat"))
@@ -286,7 +460,13 @@ CASES = {
     "thickness": lambda a, c: single_static(a, c, thickness=0.5),
     "cyclic": cyclic,
     "corner": corner,
+    "corner_thickness": lambda a, c: corner(a, c, thickness=0.5),
     "gauge": gauge,
+    "start": start,
+    "inside": inside,
+    "kratio": kratio,
+    "pair": pair,
+    "full_fallback": full_fallback,
     "confined": confined,
     "mpi": mpi,
     "restart": restart,
