@@ -4,6 +4,7 @@
 add_library(asphalt_styles OBJECT
   asphalt_styles.cpp
   fix_damping_cundall.cpp
+  lmp_parameters.cpp
   fix_wheel_track.cpp
   pair_gran_vepd.cpp
   compute_vepd_atom.cpp

@@ -26,6 +26,8 @@
 
 #include "fix_wheel_track.h"
 
+#include "lmp_parameters.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -44,9 +46,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -349,45 +349,14 @@ FixWheelTrack::~FixWheelTrack()
 // rank 0 reads the file, every rank parses the same text (so every rank fails alike)
 void FixWheelTrack::read_parameters(const char *file)
 {
-  std::string path = utils::get_potential_file_path(file);
-  if (path.empty()) path = file;
-  std::string text;
-  int ok = 1;
-  if (comm->me == 0) {
-    std::ifstream in(path);
-    if (!in) ok = 0;
-    std::stringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
-  }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
-  if (!ok)
-    error->all(FLERR,
-               "Fix wheel/track: cannot open parameter file {} (give a path, or put it in a "
-               "folder named by the LAMMPS_POTENTIALS environment variable)",
-               file);
-  int len = (int) text.size();
-  MPI_Bcast(&len, 1, MPI_INT, 0, world);
-  text.resize(len);
-  MPI_Bcast(&text[0], len, MPI_CHAR, 0, world);
-
-  vepd::ParameterSet params;
-  try {
-    params = vepd::parse_parameter_text(text, path);
-  } catch (std::exception &e) {
-    error->all(FLERR, "Fix wheel/track: {}", e.what());
-  }
+  std::string path;
+  const vepd::ParameterSet params = asphalt_dem::read_parameters(lmp, file, "Fix wheel/track", path);
   param_path = path;
+  asphalt_dem::require_materials(lmp, params, type_material, "Fix wheel/track");
 
   type_law.clear();
   for (int i = 1; i < (int) type_material.size(); i++) {
     const std::string &m = type_material[i];
-    if (!params.material(m)) {
-      std::string known;
-      for (const auto &mm : params.materials()) known += " " + mm.name;
-      error->all(FLERR, "Fix wheel/track: material '{}' (atom type {}) is not in {} (it has:{})",
-                 m, i, path, known);
-    }
     const vepd::LinearParams *w = params.wall(m);
     if (!w)
       error->all(FLERR,

@@ -2,6 +2,8 @@
 
 #include "pair_gran_vepd.h"
 
+#include "lmp_parameters.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -20,8 +22,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <fstream>
-#include <sstream>
 
 using namespace LAMMPS_NS;
 
@@ -163,46 +163,13 @@ void PairGranVepd::coeff(int narg, char **arg)
     error->all(FLERR, "Pair coeff for gran/vepd must start with '* *' (one call maps every type)");
   if (!allocated) allocate();
 
-  // rank 0 reads the file, every rank parses the same text (so every rank fails alike)
-  std::string path = utils::get_potential_file_path(arg[2]);
-  if (path.empty()) path = arg[2];
-  std::string text;
-  int ok = 1;
-  if (comm->me == 0) {
-    std::ifstream in(path);
-    if (!in) ok = 0;
-    std::stringstream ss;
-    ss << in.rdbuf();
-    text = ss.str();
-  }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
-  if (!ok)
-    error->all(FLERR,
-               "Pair coeff for gran/vepd: cannot open parameter file {} (give a path, or put it "
-               "in a folder named by the LAMMPS_POTENTIALS environment variable)",
-               arg[2]);
-  int len = (int) text.size();
-  MPI_Bcast(&len, 1, MPI_INT, 0, world);
-  text.resize(len);
-  MPI_Bcast(&text[0], len, MPI_CHAR, 0, world);
-
-  try {
-    params = std::make_unique<vepd::ParameterSet>(vepd::parse_parameter_text(text, path));
-  } catch (std::exception &e) {
-    error->all(FLERR, "Pair coeff for gran/vepd: {}", e.what());
-  }
+  std::string path;
+  params = std::make_unique<vepd::ParameterSet>(
+      asphalt_dem::read_parameters(lmp, arg[2], "Pair coeff for gran/vepd", path));
   param_path = path;
-
   type_material.assign(ntypes + 1, "");
-  for (int i = 1; i <= ntypes; i++) {
-    type_material[i] = arg[2 + i];
-    if (!params->material(type_material[i])) {
-      std::string known;
-      for (const auto &m : params->materials()) known += " " + m.name;
-      error->all(FLERR, "Pair coeff for gran/vepd: material '{}' (atom type {}) is not in {} (it has:{})",
-                 type_material[i], i, path, known);
-    }
-  }
+  for (int i = 1; i <= ntypes; i++) type_material[i] = arg[2 + i];
+  asphalt_dem::require_materials(lmp, *params, type_material, "Pair coeff for gran/vepd");
   build_categories();
   for (int i = 1; i <= ntypes; i++)
     for (int j = i; j <= ntypes; j++) setflag[i][j] = 1;
