@@ -818,5 +818,6 @@ void *PairGranVepd::extract(const char *name, int &dim)
 
 double PairGranVepd::memory_usage()
 {
-  return 0.0;
+  // the per-atom tallies; the bond states are counted by fix neigh/history
+  return Pair::memory_usage() + (double) nmax_tally * NATOM * sizeof(double);
 }
