@@ -211,20 +211,28 @@ namespace detail {
 // No bracket: if the damage at the far end of the path underflows (1 - D = exp(-xi)
 // == 0, i.e. xi > ~745) the exact answer is the fully damaged state (zero stress;
 // the bond breaks for any break_eps): return it.  Otherwise report failure.
+// The end state of a converged (or collapsed) return, taken from a path point.
+template <class O>
+EpResult take_end_state(const O& o, int inner, EpKind kind, EpResult R) {
+  R.inner = inner;
+  R.ok = true;
+  R.kind = kind;
+  R.en = o.en;
+  R.q = o.q;
+  R.dupn = o.dupn;
+  R.dups = o.dups;
+  R.xi = o.xi;
+  return R;
+}
+
 template <class O>
 EpResult full_damage_or_fail(const O& o, int inner, EpResult R) {
-  R.inner = inner;
   if (o.y == 0.0) {
-    R.ok = true;
-    R.kind = EpKind::Collapse;
+    R = take_end_state(o, inner, EpKind::Collapse, R);
     R.full_damage = true;
-    R.en = o.en;
-    R.q = o.q;
-    R.dupn = o.dupn;
-    R.dups = o.dups;
-    R.xi = o.xi;
     return R;
   }
+  R.inner = inner;
   R.ok = false;
   return R;
 }
@@ -254,14 +262,7 @@ inline EpResult ep_return(const EpConst& c, double k, double ks, double en_tr, d
     return false;
   };
   auto finish = [&](const auto& o, int inner) {
-    R.inner = inner;
-    R.ok = true;
-    R.kind = EpKind::Smooth;
-    R.en = o.en;
-    R.q = o.q;
-    R.dupn = o.dupn;
-    R.dups = o.dups;
-    R.xi = o.xi;
+    R = take_end_state(o, inner, EpKind::Smooth, R);
     return R;
   };
   if (en_tr > 0.0) {
