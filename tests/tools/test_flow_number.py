@@ -12,14 +12,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
 import flow_number as fn  # noqa: E402
 
-failures, count = [], 0
+sys.path.insert(0, HERE)
+from checks import Checks  # noqa: E402
 
-
-def check(what, cond):
-    global count
-    count += 1
-    if not cond:
-        failures.append(what)
+check = Checks("flow_number")
 
 
 def exact_inflection(A, B, C, D):
@@ -78,7 +74,4 @@ with tempfile.TemporaryDirectory() as d:
                           os.path.join(d, "missing.dat")], capture_output=True, text=True)
     check("a missing file is a clear error", bad.returncode != 0 and "missing.dat" in bad.stderr)
 
-for f in failures:
-    print("FAIL:", f)
-print(f"flow_number: {count - len(failures)} passed, {len(failures)} failed")
-sys.exit(1 if failures else 0)
+check.finish()

@@ -7,14 +7,10 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOOL = os.path.join(HERE, "..", "..", "tools", "plot_contacts.py")
-failures, count = [], 0
+sys.path.insert(0, HERE)
+from checks import Checks  # noqa: E402
 
-
-def check(what, cond):
-    global count
-    count += 1
-    if not cond:
-        failures.append(what)
+check = Checks("plot_contacts")
 
 
 rows = [  # id_i id_j category bonded fn fs D_ve D_ep
@@ -42,7 +38,4 @@ with tempfile.TemporaryDirectory() as d:
         check("mean |Fn| of aggregate-aggregate", abs(float(aa[5]) - 40.0) < 1e-9)
     check("last frame used", "step 1000" in out.stdout)
     check("png written", os.path.exists(os.path.join(d, "x.bonds.forces.png")))
-for f in failures:
-    print("FAIL:", f)
-print(f"plot_contacts: {count - len(failures)} passed, {len(failures)} failed")
-sys.exit(1 if failures else 0)
+check.finish()

@@ -237,25 +237,24 @@ TEST(EpReturnCounters, IterationLimitIsCounted) {
   p.sigma0t = p.C0 = 100.0;
   p.uc_n = p.uc_s = 1e-3;
   p.ep_max_iter = 10;  // the smallest allowed: too few for large increments
-  vepd::BondLaw law(p, 2, 1e-4);
-  vepd::Stats st_few, st_many;
-  std::vector<double> s(law.state_size());
-  vepd::BondOutput o;
-  const double invL = 1.0 / 2e-3;
-  for (int k = 0; k < 200; ++k) {
-    law.init_bond(s.data(), 2e-3);
-    const double dus = 1e-5 * (1 + k % 13), dun = -2e-6 * (k % 7);
-    law.update(s.data(), invL, dun, &dus, o, &st_few);
-  }
+  // 200 large single steps from a fresh bond, the same for both settings
+  auto paths = [](const vepd::VepdParams& q) {
+    vepd::BondLaw law(q, 2, 1e-4);
+    vepd::Stats st;
+    std::vector<double> s(law.state_size());
+    vepd::BondOutput o;
+    for (int k = 0; k < 200; ++k) {
+      law.init_bond(s.data(), 2e-3);
+      const double dus = 1e-5 * (1 + k % 13), dun = -2e-6 * (k % 7);
+      law.update(s.data(), 1.0 / 2e-3, dun, &dus, o, &st);
+    }
+    return st;
+  };
+  const vepd::Stats st_few = paths(p);
   EXPECT_GT(st_few.plastic_returns, 0u);
   EXPECT_GT(st_few.nonconverged, 0u);
   p.ep_max_iter = 200;  // the default converges on the same paths
-  vepd::BondLaw law2(p, 2, 1e-4);
-  for (int k = 0; k < 200; ++k) {
-    law2.init_bond(s.data(), 2e-3);
-    const double dus = 1e-5 * (1 + k % 13), dun = -2e-6 * (k % 7);
-    law2.update(s.data(), invL, dun, &dus, o, &st_many);
-  }
+  const vepd::Stats st_many = paths(p);
   EXPECT_GT(st_many.plastic_returns, 0u);
   EXPECT_EQ(st_many.nonconverged, 0u);
 }
