@@ -19,6 +19,7 @@ ComputeVepdAtom::ComputeVepdAtom(LAMMPS *lmp, int narg, char **arg) :
   if (narg != 3) error->all(FLERR, "Illegal compute vepd/atom command: it takes no arguments");
   pair = PairGranVepd::find(lmp);
   if (!pair) error->all(FLERR, "Compute vepd/atom needs pair_style gran/vepd defined first");
+  pair->request_peratom();
   peratom_flag = 1;
   size_peratom_cols = PairGranVepd::NATOM;
 }
@@ -32,6 +33,7 @@ void ComputeVepdAtom::init()
 {
   pair = PairGranVepd::find(lmp);
   if (!pair) error->all(FLERR, "Compute vepd/atom needs pair_style gran/vepd");
+  pair->request_peratom();
 }
 
 void ComputeVepdAtom::compute_peratom()

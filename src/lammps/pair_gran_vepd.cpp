@@ -56,7 +56,7 @@ static inline void linear_shear(int dim, const double Fs[3], const double n[3], 
 PairGranVepd::PairGranVepd(LAMMPS *lmp) :
     Pair(lmp), gap_fraction(0.05), thickness(1.0), break_eps(1.0e-3), break_distance(0.0),
     dt_check(2), softening_check(1), size_history(0), bonds_created(0), dt_last(0.0), fix_history(nullptr),
-    fix_broken(nullptr), index_broken(-1), nmax_tally(0), tally(nullptr),
+    fix_broken(nullptr), index_broken(-1), peratom_on(0), nmax_tally(0), tally(nullptr),
     dimension(3)
 {
   single_enable = 1;
@@ -264,7 +264,9 @@ void PairGranVepd::init_style()
   index_broken = atom->find_custom("vepd_nbroken", flag, cols);
   if (index_broken < 0 || flag != 1)
     error->all(FLERR, "Pair gran/vepd: per-atom vector vepd_nbroken is missing or not a double");
-  comm_reverse = NATOM;
+  // ghosts' tallies go to their owners: the broken-bond counts always, the rest only
+  // when compute vepd/atom asks for them
+  comm_reverse = peratom_on ? NATOM : 1;
 
   // largest radius per type (for the ghost cut-off in init_one)
   const int ntypes = atom->ntypes;
@@ -526,10 +528,12 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
           for (int k = 0; k < 3; k++) dus[k] = 0.0;    // the shear spring starts at zero
         } else {
           bond_force(DIM, Ac, bo, n, fn, fs);
-          tally[i][A_INTACT] += 1.0;
-          tally[i][A_DVE] = MAX(tally[i][A_DVE], bo.d_ve);
-          tally[i][A_DEP] = MAX(tally[i][A_DEP], bo.d_ep);
-          if (jtally || j < nlocal) {
+          if (peratom_on) {
+            tally[i][A_INTACT] += 1.0;
+            tally[i][A_DVE] = MAX(tally[i][A_DVE], bo.d_ve);
+            tally[i][A_DEP] = MAX(tally[i][A_DEP], bo.d_ep);
+          }
+          if (peratom_on && (jtally || j < nlocal)) {
             tally[j][A_INTACT] += 1.0;
             tally[j][A_DVE] = MAX(tally[j][A_DVE], bo.d_ve);
             tally[j][A_DEP] = MAX(tally[j][A_DEP], bo.d_ep);
@@ -590,6 +594,10 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
 int PairGranVepd::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (!peratom_on) {
+    for (int i = first; i < first + n; i++) buf[m++] = tally[i][A_BROKEN];
+    return m;
+  }
   for (int i = first; i < first + n; i++)
     for (int k = 0; k < NATOM; k++) buf[m++] = tally[i][k];
   return m;
@@ -598,6 +606,10 @@ int PairGranVepd::pack_reverse_comm(int n, int first, double *buf)
 void PairGranVepd::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  if (!peratom_on) {
+    for (int ii = 0; ii < n; ii++) tally[list[ii]][A_BROKEN] += buf[m++];
+    return;
+  }
   for (int ii = 0; ii < n; ii++) {
     double *t = tally[list[ii]];
     // (MAX is a macro: no side effects in its arguments)

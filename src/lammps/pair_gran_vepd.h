@@ -69,6 +69,12 @@ class PairGranVepd : public Pair {
   // largest D_ve and D_ep among its intact bonds
   enum { A_INTACT = 0, A_BROKEN, A_DVE, A_DEP, NATOM };
   double atom_value(int i, int which) const;
+  // compute vepd/atom: tally intact bonds and largest damages per atom from now on
+  void request_peratom()
+  {
+    peratom_on = 1;
+    comm_reverse = NATOM;
+  }
   // one contact, from the stored state (for compute vepd/local)
   struct ContactInfo {
     int category = 0, bonded = 0;
@@ -113,6 +119,7 @@ class PairGranVepd : public Pair {
   class FixNeighHistory *fix_history;
   class Fix *fix_broken;       // fix property/atom holding d_vepd_nbroken (restart, migration)
   int index_broken;            // its index in atom->dvector
+  int peratom_on;              // tally intact bonds and damages per atom (compute vepd/atom)
   int nmax_tally;
   double **tally;              // [nmax][NATOM] with A_BROKEN = breaks in this step
   int dimension;
