@@ -53,6 +53,16 @@ static inline void linear_shear(int dim, const double Fs[3], const double n[3], 
     for (int k = 0; k < 3; k++) fs[k] = Fs[k];
 }
 
+// The linear law's overlap.  A broken bond's faces touch again at its bonding distance
+// r_ref if the bond was made overlapped (packing overlaps are stress-free in a bond):
+// measured from R_i + R_j instead, the pair would be hit by k_n (R_i + R_j - r_ref) the
+// step it breaks.  The memory ends when the disks separate (r >= R_i + R_j).
+static inline double contact_overlap(bool vepd_law, const double *st, double radsum, double r)
+{
+  const bool was_bond = vepd_law && vepd::BondLaw::broken(st);
+  return (was_bond ? MIN(radsum, st[vepd::Layout::RREF]) : radsum) - r;
+}
+
 PairGranVepd::PairGranVepd(LAMMPS *lmp) :
     Pair(lmp), gap_fraction(0.05), thickness(1.0), break_eps(1.0e-3), break_distance(0.0),
     dt_check(2), softening_check(1), size_history(0), bonds_created(0), dt_last(0.0), fix_history(nullptr),
@@ -472,7 +482,8 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
 
       const bool bonded = (cat.law == VEPD) && vepd::BondLaw::intact(st);
       if (!bonded && rsq >= radsum * radsum) {
-        // apart and not bonded: nothing acts, the history (a broken bond's too) is dropped
+        // apart and not bonded: nothing acts, the history (a broken bond's too: its
+        // memory of the bonding distance ends when the disks separate) is dropped
         touch[jj] = 0;
         for (int k = 0; k < size_history; k++) hist[k] = 0.0;
         continue;
@@ -519,12 +530,7 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
           if (jtally || j < nlocal) tally[j][A_BROKEN] += 1.0;
         }
         if (bo.broken) {
-          linear = overlap > 0.0;    // from now on the linear law, on overlap only
-          if (!linear) {
-            touch[jj] = 0;
-            for (int k = 0; k < size_history; k++) hist[k] = 0.0;
-            continue;
-          }
+          linear = true;    // from now on the linear law, in compression only
           for (int k = 0; k < 3; k++) dus[k] = 0.0;    // the shear spring starts at zero
         } else {
           bond_force(DIM, Ac, bo, n, fn, fs);
@@ -558,7 +564,7 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
       }
       if (linear) {
         const auto k = cat.linear.stiffness(radsum, Ac);
-        cat.linear.update<NS>(hist + cat.lin_offset, k, overlap, dus, n, lo);
+        cat.linear.update<NS>(hist + cat.lin_offset, k, contact_overlap(cat.law == VEPD, st, radsum, r), dus, n, lo);
         fn = lo.Fn;
         linear_shear(DIM, lo.Fs, n, fs);
       }
@@ -736,7 +742,6 @@ bool PairGranVepd::contact_info(int i, int j, const double *hist, ContactInfo &c
   const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], dimension == 3 ? x[i][2] - x[j][2] : 0.0};
   const double r = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
   const double radsum = radius[i] + radius[j], rmin = MIN(radius[i], radius[j]);
-  const double overlap = radsum - r;
   c = ContactInfo();
   c.category = icat;
   for (int k = 0; k < 3; k++) c.n[k] = del[k] / r;
@@ -751,12 +756,12 @@ bool PairGranVepd::contact_info(int i, int j, const double *hist, ContactInfo &c
     c.d_ep = bo.d_ep;
     c.up_n = vepd::BondLaw::u_p_n(st);
     c.kappa_s = st[vepd::Layout::KAPS];
-  } else if (overlap > 0.0) {
+  } else if (contact_overlap(cat.law == VEPD, st, radsum, r) > 0.0) {
     const auto k = cat.linear.stiffness(radsum, Ac);
     const int ns = dimension == 2 ? 1 : 3;
     double Fs[3] = {0.0, 0.0, 0.0};
     for (int q = 0; q < ns; q++) Fs[q] = -k.kt * hist[cat.lin_offset + q];
-    c.fn = k.kn * overlap;
+    c.fn = k.kn * contact_overlap(cat.law == VEPD, st, radsum, r);
     linear_shear(dimension, Fs, c.n, c.fs);
   } else
     return false;

@@ -86,6 +86,7 @@ deck_error(vepd.error.dt_check_value in.vepd_error "ERROR: Pair style gran/vepd:
 deck_error(vepd.error.break_eps in.vepd_error "ERROR: Pair style gran/vepd: break/eps = 2 must be in \\(0,1\\)" ${VEPD_ERR} -var case 14)
 deck_error(vepd.error.thickness in.vepd_error "ERROR: Pair style gran/vepd: thickness = 0 must be > 0" ${VEPD_ERR} -var case 15)
 deck_check(vepd.tension_softening check_vepd.py tension_softening)
+deck_check(vepd.overlap_break check_vepd.py overlap_break)
 deck_check(vepd.ramp_relaxation check_vepd.py ramp_relaxation)
 deck_check(vepd.bonded_runs_3d check_vepd.py bonded_runs_3d mpi)
 deck_error(vepd.error.compute_before_pair in.vepd_error "ERROR: Compute vepd/bonds needs pair_style gran/vepd with its pair_coeff defined first" ${VEPD_ERR} -var case 16)

@@ -256,7 +256,41 @@ def ramp_relaxation(args, c):
     r.cleanup()
 
 
-CASES = {"bonded_runs_3d": lambda a, c: bonded_runs(a, c, 3), "tension_softening": tension_softening, "ramp_relaxation": ramp_relaxation, "bonded_runs": bonded_runs, "rate_normal": rate_normal, "rate_shear": rate_shear,
+def overlap_break(args, c):
+    """A bond made at an overlap (x0 = 1.8 mm < R_i + R_j = 2 mm), stress-free, broken in
+    tension and pushed back: after breakage no force acts until the faces meet again at
+    the bonding distance r_ref, then the linear law pushes with k_n (r_ref - r); measured
+    from R_i + R_j instead, it would push with k_n (2 mm - r) the step it breaks."""
+    rate, sig0t, uc, eps, x0, t1 = 1.0e-3, 100.0, 1.5e-5, 1.0e-3, 0.0018, 0.15
+    k0, kn = E0 / L, 160e6 / L * A_C           # ep_only.vepd: linear E = 160 MPa
+    uy = sig0t / k0
+    ubreak = uy + uc * math.log(1.0 / eps)
+    pfile = os.path.join(lmptest.HERE, "param_files", "ep_only.vepd")
+    r = lmptest.Run(args, "in.vepd_pair", variables={"mode": "b", "rate": rate, "pfile": pfile, "x0": x0,
+                                                      "t1": t1, "steps": 35000, "every": 100}).require_ok()
+    d, b = r.table("pair.dat"), r.table("bonds.dat")
+    tol = 2 * rate * 1e-5
+    n = {"soft": 0, "free": 0, "contact": 0}
+    for t, fx1, x2, intact in zip(d["t"], d["fx1"], d["x2"], b["intact"]):
+        u = x2 - x0                                # opening since bonding
+        if t < t1 and u < ubreak - tol:
+            want = A_C * (k0 * u if u <= uy else sig0t * math.exp(-(u - uy) / uc))
+            n["soft"] += u > uy
+            c.close(f"tension force at u={u:.4g}", fx1, want, rtol=1e-9, atol=1e-15)
+        elif (t < t1 and u > ubreak + tol) or (t >= t1 and u > tol):
+            n["free"] += 1
+            c.true(f"broken at t={t:.4g}", intact == 0)
+            c.close(f"no force while the faces are apart, u={u:.4g} (from R_i + R_j it would be {kn * (x2 - 2e-3):.4g})",
+                    fx1, 0.0, atol=0.0)
+        elif t >= t1 and u < -tol:
+            n["contact"] += 1
+            c.close(f"linear contact from r_ref at u={u:.4g}", fx1, kn * u, rtol=1e-9)
+    c.true(f"samples softening ({n['soft']}), broken and apart ({n['free']}), in contact ({n['contact']})",
+           n["soft"] > 50 and n["free"] > 100 and n["contact"] > 20)
+    r.cleanup()
+
+
+CASES = {"overlap_break": overlap_break, "bonded_runs_3d": lambda a, c: bonded_runs(a, c, 3), "tension_softening": tension_softening, "ramp_relaxation": ramp_relaxation, "bonded_runs": bonded_runs, "rate_normal": rate_normal, "rate_shear": rate_shear,
          "rate_normal_3d": lambda a, c: rate_normal(a, c, 3),
          "rate_shear_3d": lambda a, c: rate_shear(a, c, 3), "parity_granular": parity_granular}
 
