@@ -3,7 +3,9 @@
 # confined wheel-tracking run on a small generated AC10 sample, with a summary and plots.
 #   1. tools/make_sample.py: a 60 x 25 mm sample from the AC10 gradation (seed 1)
 #   2. examples/confined/in.confined: 0.05 s of static loading (700 N/m, 50 mm wheel)
-#   3. tools/plot_rutting.py: summary (rut depth, bonds, wall forces, wall time) + PNGs
+#   3. tools/plot_rutting.py: summary (rut depth, bonds, wall forces, wall time) + PNGs;
+#      tools/plot_displacement.py: the displacement field (seed Figs. 11, 17);
+#      tools/plot_contacts.py: contact forces per category (Figs. 13-14)
 # The full-size scenes: examples/README.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +19,9 @@ if [ ! -f "$SAMPLE" ]; then
   /usr/bin/python3 tools/make_sample.py --width 0.06 --height 0.025 --seed 1 --out "$SAMPLE" --lmp "$LMP"
 fi
 start=$(date +%s)
-(cd examples/confined && "$LMP" -in in.confined -var sample "../../$SAMPLE" -var time 0.05 \
+(cd examples/confined && "$LMP" -in in.confined -var sample "../../$SAMPLE" -var time 0.05 -var dump 10000 \
    -var prefix "../../$OUT/demo" -log "../../$OUT/log.lammps" -screen none)
 echo "main: lmp -in examples/confined/in.confined ran in $(( $(date +%s) - start )) s"
 /usr/bin/python3 tools/plot_rutting.py "$OUT/demo" --title "confined demo (60 x 25 mm AC10 sample)"
+/usr/bin/python3 tools/plot_displacement.py "$OUT/demo.atoms.dump" --title "confined demo: displacement after 0.05 s"
+/usr/bin/python3 tools/plot_contacts.py "$OUT/demo.bonds.dump"

@@ -3,3 +3,5 @@ add_test(NAME tools.flow_number COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SO
 set_tests_properties(tools.flow_number PROPERTIES LABELS "tools")
 add_test(NAME tools.plot_contacts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_contacts.py)
 set_tests_properties(tools.plot_contacts PROPERTIES LABELS "tools")
+add_test(NAME tools.plot_displacement COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_displacement.py)
+set_tests_properties(tools.plot_displacement PROPERTIES LABELS "tools")
