@@ -18,46 +18,77 @@ AC10 = os.path.join(ROOT, "potentials", "AC10.vepd")
 
 
 def scaled_params(factors):
-    """AC10.vepd with keys multiplied: factors = {key: factor} (all values of the key)."""
-    out = []
+    """AC10.vepd with keys multiplied: factors = {key: factor} (all values of the key in
+    every block) or {"block:key": factor} (only in blocks of that kind, e.g. wall:E)."""
+    out, block = [], ""
     for line in open(AC10):
         body, _, comment = line.partition("#")
         tok = body.split()
-        if tok and tok[0] in factors:
-            f = factors[tok[0]]
+        if tok and tok[0] in ("material", "linear", "vepd", "wall"):
+            block = tok[0]
+        f = factors.get(tok[0], factors.get(f"{block}:{tok[0]}")) if tok else None
+        if f is not None:
             line = "  " + tok[0] + " " + " ".join(repr(float(x) * f) for x in tok[1:]) + "\n"
         out.append(line)
     return "".join(out)
 
 
+def scaled_sample(src, dst, factor):
+    """The data file with every diameter times factor: overlaps of a few percent become
+    tens of percent (a sample that was not settled, or radii changed after packing)."""
+    out, atoms = [], False
+    for line in open(src):
+        tok = line.split()
+        if line.startswith("Atoms"):
+            atoms = True
+        elif atoms and len(tok) >= 7 and tok[0].isdigit():
+            tok[2] = repr(float(tok[2]) * factor)
+            line = " ".join(tok) + "\n"
+        elif atoms and tok and not tok[0].isdigit():
+            atoms = False
+        out.append(line)
+    with open(dst, "w") as f:
+        f.writelines(out)
+
+
+MAY_BE_UNSTABLE = r"WARNING: Pair gran/vepd: time step \S+ is above the packing's guaranteed-stable bound"
+ALL_MODULI = {"E": 100, "E_km": 100, "E_cm": 100, "E0": 100}
 # name: (description, parameter factors, deck variables, expected outcome)
-#   outcome: "runs" (finite to the end) or ("refused", regex of the message)
+#   outcome: "runs" (finite to the end, and no "may be unstable" warning unless "flag"
+#   asks for one), ("refused", regex of the message), or ("flagged", regex): the warning
+#   is printed, and the run either stays finite or stops with a LAMMPS error -- never NaN
+#   dt factors refer to the bounds the pair style prints at set-up: "stable below" (the
+#   critical estimate) and "unstable above" (the stability limit)
 CASES = {
     "baseline": ("the seed's parameters, dt = 1e-6 s", {}, {}, "runs"),
-    "stiff_x100": ("every modulus x100 at dt = 1e-6 s: above the stability bound",
-                   {"E": 100, "E_km": 100, "E_cm": 100, "E0": 100}, {}, ("refused", r"above the stability bound")),
-    "stiff_x100_small_dt": ("every modulus x100, dt = 1e-7 s", {"E": 100, "E_km": 100, "E_cm": 100, "E0": 100},
-                            {"dt": 1e-7}, "runs"),
+    "stiff_x100": ("every modulus x100 at dt = 1e-6 s: above the single-contact bound", ALL_MODULI, {},
+                   ("refused", r"above the stability bound \S+ of the stiffest contact")),
+    "stiff_x100_small_dt": ("every modulus x100, dt = 1e-7 s", ALL_MODULI, {"dt": 1e-7}, "runs"),
     "soft_x0.01": ("every modulus x0.01", {"E": 0.01, "E_km": 0.01, "E_cm": 0.01, "E0": 0.01}, {}, "runs"),
-    "dt_half_bound": ("dt = 0.5 x the stability bound", {}, {"dtfactor": 0.5}, "runs"),
-    # at the single-contact bound a packing (several contacts per disk) is unstable: the
-    # run is flagged (the time step is far above the seed's 0.2 sqrt(m/k)) and LAMMPS
-    # stops when disks leave the box -- not silent, but the refusal threshold of the pair
-    # style is the single-contact bound (a packing bound is issue 7's to add)
-    "dt_at_bound": ("dt = 0.99 x the stability bound", {}, {"dtfactor": 0.99, "flag": r"WARNING: Pair gran/vepd: time step"},
-                    ("refused", r"Lost atoms")),
-    "dt_2x_bound": ("dt = 2 x the stability bound", {}, {"dtfactor": 2.0}, ("refused", r"above the stability bound")),
+    "dt_half_critical": ("dt = 0.5 x the critical estimate (the packing's stable bound)", {},
+                         {"dtfactor": ("stable", 0.5)}, "runs"),
+    "dt_at_critical": ("dt = 1 x the critical estimate", {}, {"dtfactor": ("stable", 0.9999)}, "runs"),
+    "dt_2x_critical": ("dt = 2 x the critical estimate: may be unstable", {}, {"dtfactor": ("stable", 2.0)},
+                       ("flagged", MAY_BE_UNSTABLE)),
+    "dt_above_limit": ("dt = 1.05 x the packing's stability limit", {}, {"dtfactor": ("unstable", 1.05)},
+                       ("refused", r"above the stability limit \S+ of the packing")),
     "viscosity_to_0": ("dashpots x1e-6 (relaxation times ~ns: dt/tau ~ 1e3)", {"E_cm": 1e-6}, {}, "runs"),
     "viscosity_large": ("dashpots x1e6 (relaxation times up to 2.5e8 s)", {"E_cm": 1e6}, {}, "runs"),
     "damage_fast": ("VE damage rate T x1e6", {"T": 1e6}, {}, "runs"),
     "load_x10": ("7000 N/m on the wheel", {}, {"load": 7000}, "runs"),
     "cohesion_to_0": ("C0 and sigma0t x1e-3", {"C0": 1e-3, "sigma0t": 1e-3}, {}, "runs"),
+    "overlaps_large": ("every diameter x1.06 after packing: overlaps up to ~30 % of the radius", {},
+                       {"diameter": 1.06, "flag": r"unbonded contacts overlap by up to"},
+                       ("refused", r"has passed through")),
+    "escape_soft_rig": ("the rig's surfaces (plate, walls, wheel) x1e-4 softer (E = 40 Pa): disks pass through",
+                        {"wall:E": 1e-4}, {"steps": 40000},
+                        ("refused", r"particle \d+ has passed through the (bottom plate|wheel)")),
 }
 
 
-def stability_bound(log):
-    m = re.search(r"stability bound ([0-9.eE+-]+)", log)
-    return float(m.group(1)) if m else None
+def bounds(log):
+    m = re.search(r"stable below ([0-9.eE+-]+) \(atom \d+\) and unstable above ([0-9.eE+-]+)", log)
+    return {"stable": float(m.group(1)), "unstable": float(m.group(2))} if m else None
 
 
 def run_case(lmp, sample, steps, name, work):
@@ -66,13 +97,19 @@ def run_case(lmp, sample, steps, name, work):
     with open(pfile, "w") as f:
         f.write(scaled_params(factors))
     dt = var.get("dt", 1e-6)
+    if "diameter" in var:
+        scaled = os.path.join(work, f"{name}.data")
+        scaled_sample(sample, scaled, var["diameter"])
+        sample = scaled
     if "dtfactor" in var:
-        # ask the pair style for its bound first (a run of 0 steps)
+        # ask the pair style for the packing's bounds first (a run of 0 steps)
         probe = subprocess.run([*lmp.split(), "-in", "in.confined", "-var", "sample", sample, "-var", "params", pfile,
                                 "-var", "time", "0", "-var", "prefix", os.path.join(work, name + "_probe"),
                                 "-log", "none", "-nocite"], cwd=os.path.join(ROOT, "examples", "confined"),
                                capture_output=True, text=True, timeout=300)
-        dt = var["dtfactor"] * stability_bound(probe.stdout)
+        which, factor = var["dtfactor"]
+        dt = factor * bounds(probe.stdout)[which]
+    steps = var.get("steps", steps)
     t = steps * dt
     cmd = [*lmp.split(), "-in", "in.confined", "-var", "sample", sample, "-var", "params", pfile,
            "-var", "time", repr(t), "-var", "dt", repr(dt), "-var", "every", str(max(1, steps // 20)),
@@ -85,10 +122,14 @@ def run_case(lmp, sample, steps, name, work):
     except subprocess.TimeoutExpired:
         return desc, expect, "hang", "timed out", False
     out = r.stdout + r.stderr
-    flagged = "flag" not in var or re.search(var["flag"], out) is not None
+    want_flag = var.get("flag") or (expect[1] if isinstance(expect, tuple) and expect[0] == "flagged" else None)
+    flagged = want_flag is None or re.search(want_flag, out) is not None
+    warned = re.search(MAY_BE_UNSTABLE, out) is not None
     err = re.search(r"ERROR[^\n]*", out)
     if r.returncode != 0 or err:
         msg = err.group(0) if err else f"exit {r.returncode}"
+        if isinstance(expect, tuple) and expect[0] == "flagged":
+            return desc, expect, "flagged, stopped", msg[:160], flagged
         ok = isinstance(expect, tuple) and re.search(expect[1], msg) is not None and flagged
         return desc, expect, "refused" + ("" if flagged else ", not flagged"), msg[:160], ok
     finite, rut = True, float("nan")
@@ -99,6 +140,11 @@ def run_case(lmp, sample, steps, name, work):
         vals = [float(x) for x in line.split()]
         finite &= all(math.isfinite(v) for v in vals)
         rut = vals[5]
+    detail = f"rut depth {1e3 * rut:.4g} mm after {steps} steps of {dt:.3g} s"
+    if isinstance(expect, tuple) and expect[0] == "flagged":
+        return desc, expect, "flagged, runs" if finite else "NaN", detail, finite and flagged
+    if warned:
+        return desc, expect, "runs, flagged (UNEXPECTED)", detail, False
     ok = expect == "runs" and finite
     return desc, expect, "runs" if finite else "NaN", f"rut depth {1e3 * rut:.4g} mm after {steps} steps of {dt:.3g} s", ok
 
@@ -119,7 +165,7 @@ def main(argv=None):
         for n in names:
             desc, expect, outcome, detail, ok = run_case(a.lmp, sample, a.steps, n, work)
             bad += not ok
-            e = expect if isinstance(expect, str) else "refused"
+            e = expect if isinstance(expect, str) else expect[0]
             print(f"| {n} | {desc} | {e} | {outcome}{'' if ok else ' (UNEXPECTED)'} | {detail} |")
             sys.stdout.flush()
     print(f"stability: {len(names) - bad} passed, {bad} failed")

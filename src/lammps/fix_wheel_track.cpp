@@ -57,7 +57,7 @@ constexpr double INF = std::numeric_limits<double>::infinity();
 constexpr int RESTART_VERSION = 2;    // 2: + the loading clock's base
 
 // indices into sums[]
-enum { S_WFY = 0, S_WFX, S_WN, S_KC, S_LFX, S_RFX, S_WALLFY, S_PFY, S_PN, S_WALLN, S_COUNT };
+enum { S_WFY = 0, S_WFX, S_WN, S_KC, S_LFX, S_RFX, S_WALLFY, S_PFY, S_PN, S_WALLN, S_INSIDE, S_COUNT };
 
 struct Rect {
   double x0, x1, y0, y1;
@@ -124,6 +124,7 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
     user_walls[k] = false, u_walls[k] = 0.0;
     gauge_ref[k] = gauge_now[k] = 0.0;
   }
+  static_assert(sizeof(sums) / sizeof(sums[0]) == S_COUNT, "sums[] holds S_COUNT values");
   for (double &s : sums) s = 0.0;
 
   if (domain->dimension != 2)
@@ -725,6 +726,10 @@ void FixWheelTrack::contacts(bool update_history)
   const double wx0 = rects[WHEEL].x0, wx1 = rects[WHEEL].x1;
 
   double local[S_COUNT] = {};
+  struct {
+    double depth;    // deepest overlap / radius of a centre inside a surface
+    int who;         // 4 tag + surface
+  } inside{0.0, 0}, worst;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double R = radius[i];
@@ -742,6 +747,10 @@ void FixWheelTrack::contacts(bool update_history)
       if (!disk_rect(x[i][0], x[i][1], R, rects[s], n[0], n[1], overlap)) {
         if (update_history) hist[i][s] = 0.0;
         continue;
+      }
+      if (overlap >= R) {
+        local[S_INSIDE] += 1.0;
+        if (overlap / R > inside.depth) inside = {overlap / R, 4 * (int) atom->tag[i] + s};
       }
       const double t[2] = {-n[1], n[0]};
       // tangential velocity of the particle's contact point relative to the surface
@@ -777,6 +786,17 @@ void FixWheelTrack::contacts(bool update_history)
     }
   }
   MPI_Allreduce(local, sums, S_COUNT, MPI_DOUBLE, MPI_SUM, world);
+  // a centre inside a surface has passed through it: the nearest face may now be the far
+  // one, and the particle would be pushed out of the mould
+  if (sums[S_INSIDE] > 0.0) {
+    MPI_Allreduce(&inside, &worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+    const char *names[NSURF] = {"the bottom plate", "the left wall", "the right wall", "the wheel"};
+    error->all(FLERR,
+               "Fix wheel/track: particle {} has passed through {} (its centre is inside it, overlap {:.4g} "
+               "radii) at step {}: the contact cannot hold it; lower the load or the time step, or stiffen "
+               "the rig (E of the parameter file's wall blocks)",
+               worst.who / 4, names[worst.who % 4], worst.depth, update->ntimestep);
+  }
 }
 
 /* The sample's outline at the gauge height: the outermost particle edge within

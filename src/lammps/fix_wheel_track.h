@@ -97,7 +97,7 @@ class FixWheelTrack : public Fix {
   double gauge_ref[2];        // sample outline at the gauge height at full load (left, right)
 
   // ---- this step's measures (identical on every rank) ----
-  double sums[10];
+  double sums[11];    // S_COUNT of fix_wheel_track.cpp
   double load_now;
   bigint gauge_step;
   double gauge_now[2];

@@ -17,6 +17,7 @@
 #include "update.h"
 #include "utils.h"
 
+#include "vepd/stability.h"
 #include "vepd/timestep.h"
 
 #include <cmath>
@@ -67,9 +68,11 @@ PairGranVepd::PairGranVepd(LAMMPS *lmp) :
     Pair(lmp), gap_fraction(0.05), thickness(1.0), break_eps(1.0e-3), break_distance(0.0),
     dt_check(2), softening_check(1), size_history(0), bonds_created(0), dt_last(0.0), fix_history(nullptr),
     fix_broken(nullptr), index_broken(-1), peratom_on(0), nmax_tally(0), tally(nullptr),
-    dimension(3)
+    dimension(3), rcomm_ksum(0), dt_packing(0.0)
 {
   single_enable = 1;
+  static_assert(vepd::ParticleStiffness::SIZE >= NATOM, "reverse communication buffer");
+  comm_reverse = vepd::ParticleStiffness::SIZE;
   single_extra = 10;
   svector = new double[single_extra];
   no_virial_fdotr_compute = 1;
@@ -276,7 +279,7 @@ void PairGranVepd::init_style()
     error->all(FLERR, "Pair gran/vepd: per-atom vector vepd_nbroken is missing or not a double");
   // ghosts' tallies go to their owners: the broken-bond counts always, the rest only
   // when compute vepd/atom asks for them
-  comm_reverse = peratom_on ? NATOM : 1;
+  comm_reverse = vepd::ParticleStiffness::SIZE;    // >= NATOM: the set-up's stability check
 
   // largest radius per type (for the ghost cut-off in init_one)
   const int ntypes = atom->ntypes;
@@ -400,6 +403,7 @@ void PairGranVepd::compute(int eflag, int vflag)
     eval<2>(history_update, create);
   else
     eval<3>(history_update, create);
+  if (update->setupflag && dt_check) check_packing_timestep();
   if (create) {
     bonds_created = 1;
     std::vector<double> sum(created.size());
@@ -597,9 +601,106 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
   for (int i = 0; i < nlocal; i++) nbroken[i] += tally[i][A_BROKEN];
 }
 
+// At the set-up of every run: the two-sided stability bounds of the packing as it
+// stands (every intact bond and every touching pair; vepd/stability.h).  Above the
+// "unstable" bound velocity Verlet certainly diverges: refused; between the two it
+// may: a warning.
+void PairGranVepd::check_packing_timestep()
+{
+  constexpr int NA = vepd::ParticleStiffness::SIZE;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  double **x = atom->x;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const double cin = dimension == 2 ? 0.5 : 0.4;
+  ksum.assign((size_t) nall * NA, 0.0);
+  double lin_overlap[2] = {0.0, 0.0};    // largest overlap / R_min of a linear-law contact
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *const jlist = list->firstneigh[i];
+    const int *const touch = fix_history->firstflag[i];
+    const double *const allhistory = fix_history->firstvalue[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (!touch[jj]) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      const Category &cat = categories[type2cat[atom->type[i]][atom->type[j]]];
+      const double *st = &allhistory[size_history * jj] + 1;
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], dimension == 3 ? x[i][2] - x[j][2] : 0.0};
+      const double r = sqrt(del[0] * del[0] + del[1] * del[1] + del[2] * del[2]);
+      const double radsum = radius[i] + radius[j], rmin = MIN(radius[i], radius[j]);
+      const double Ac = dimension == 2 ? vepd::contact_area_2d(rmin, thickness) : vepd::contact_area_3d(rmin);
+      vepd::LinearStiffness k;
+      if (cat.law == VEPD && vepd::BondLaw::intact(st))
+        k = vepd::bond_instantaneous_stiffness(*cat.bond, radsum, Ac);
+      else if (contact_overlap(cat.law == VEPD, st, radsum, r) > 0.0) {
+        k = cat.linear.stiffness(radsum, Ac);
+        lin_overlap[0] = MAX(lin_overlap[0], contact_overlap(cat.law == VEPD, st, radsum, r) / rmin);
+      } else
+        continue;
+      const double n[3] = {del[0] / r, del[1] / r, del[2] / r}, nj[3] = {-n[0], -n[1], -n[2]};
+      vepd::ParticleStiffness::add_contact(&ksum[(size_t) i * NA], dimension, k.kn, k.kt, n, radius[i], cin);
+      vepd::ParticleStiffness::add_contact(&ksum[(size_t) j * NA], dimension, k.kn, k.kt, nj, radius[j], cin);
+    }
+  }
+  if (force->newton_pair) {
+    rcomm_ksum = 1;
+    asphalt_dem::reverse_comm_pair(comm, this);
+    rcomm_ksum = 0;
+  }
+  struct {
+    double dt;
+    int tag;
+  } in[2] = {{std::numeric_limits<double>::max(), 0}, {std::numeric_limits<double>::max(), 0}}, out[2];
+  for (int i = 0; i < nlocal; i++) {
+    double ds, du;
+    vepd::ParticleStiffness::bounds(&ksum[(size_t) i * NA], rmass[i], radius[i], cin, ds, du);
+    if (ds < in[0].dt) in[0] = {ds, (int) atom->tag[i]};
+    if (du < in[1].dt) in[1] = {du, (int) atom->tag[i]};
+  }
+  MPI_Allreduce(in, out, 2, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  // an overlap of the linear law is a force locked in from the start (a packing that was
+  // not settled, radii changed after the packing): above 5 % of the radius, say so
+  MPI_Allreduce(&lin_overlap[0], &lin_overlap[1], 1, MPI_DOUBLE, MPI_MAX, world);
+  if (lin_overlap[1] > 0.05 && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair gran/vepd: unbonded contacts overlap by up to {:.4g} of the smaller radius: their "
+                   "linear-law forces start at k_n times that overlap; settle or regenerate the sample "
+                   "(tools/make_sample.py keeps them below 0.02)",
+                   lin_overlap[1]);
+  if (out[0].dt >= std::numeric_limits<double>::max()) return;
+  dt_packing = out[0].dt;
+  const double dt = update->dt;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair gran/vepd: time step {:.6g}; the packing is stable below {:.6g} (atom {}) and "
+                   "unstable above {:.6g} (atom {})\n",
+                   dt, out[0].dt, out[0].tag, out[1].dt, out[1].tag);
+  const std::string why = fmt::format(
+      "(atom {}: its mass and its contacts' stiffnesses); set timestep {:.6g} or less, below which "
+      "the packing is stable",
+      out[1].tag, out[0].dt);
+  if (dt > out[1].dt) {
+    if (dt_check == 2)
+      error->all(FLERR, "Pair gran/vepd: time step {:.6g} is above the stability limit {:.6g} of the packing {} "
+                 "(or 'dt/check warn' to run anyway)", dt, out[1].dt, why);
+    else if (comm->me == 0)
+      error->warning(FLERR, "Pair gran/vepd: time step {:.6g} is above the stability limit {:.6g} of the packing "
+                     "{}", dt, out[1].dt, why);
+  } else if (dt > out[0].dt && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair gran/vepd: time step {:.6g} is above the packing's guaranteed-stable bound {:.6g} "
+                   "(atom {}) and below its stability limit {:.6g}: the run may become unstable",
+                   dt, out[0].dt, out[0].tag, out[1].dt);
+}
+
 int PairGranVepd::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (rcomm_ksum) {
+    for (int i = first; i < first + n; i++)
+      for (int k = 0; k < vepd::ParticleStiffness::SIZE; k++)
+        buf[m++] = ksum[(size_t) i * vepd::ParticleStiffness::SIZE + k];
+    return m;
+  }
   if (!peratom_on) {
     for (int i = first; i < first + n; i++) buf[m++] = tally[i][A_BROKEN];
     return m;
@@ -612,6 +713,12 @@ int PairGranVepd::pack_reverse_comm(int n, int first, double *buf)
 void PairGranVepd::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  if (rcomm_ksum) {
+    for (int ii = 0; ii < n; ii++)
+      for (int k = 0; k < vepd::ParticleStiffness::SIZE; k++)
+        ksum[(size_t) list[ii] * vepd::ParticleStiffness::SIZE + k] += buf[m++];
+    return;
+  }
   if (!peratom_on) {
     for (int ii = 0; ii < n; ii++) tally[list[ii]][A_BROKEN] += buf[m++];
     return;

@@ -73,7 +73,6 @@ class PairGranVepd : public Pair {
   void request_peratom()
   {
     peratom_on = 1;
-    comm_reverse = NATOM;
   }
   // one contact, from the stored state (for compute vepd/local)
   struct ContactInfo {
@@ -89,6 +88,7 @@ class PairGranVepd : public Pair {
   class NeighList *neighbor_list() const { return list; }
   class FixNeighHistory *history_fix() const { return fix_history; }
   int history_size() const { return size_history; }
+  double packing_timestep() const { return dt_packing; }    // 0 before the first run
 
  protected:
   // settings (pair_style keywords)
@@ -127,6 +127,10 @@ class PairGranVepd : public Pair {
   void allocate();
   void build_categories();
   void check_timestep();
+  void check_packing_timestep();
+  int rcomm_ksum;              // reverse communication of ksum instead of the tallies
+  std::vector<double> ksum;    // per atom: vepd::ParticleStiffness accumulators
+  double dt_packing;           // the packing's stability bound at the last run's set-up
   void check_softening();
   template <int DIM> void eval(bool history_update, bool create);
 };

@@ -41,6 +41,21 @@ inline double hard_timestep(double kn, double kt, double m_i, double m_j, double
   return w2 > 0.0 ? 2.0 / std::sqrt(w2) : std::numeric_limits<double>::infinity();
 }
 
+// Stability bound in a packing, per particle i with contacts c (kn_c, kt_c as above):
+//   omega_max^2 <= max_i (2 / m_i) sum_c (kn_c + (1 + 1/c_inertia) kt_c),   dt < 2/omega_max.
+// From the Rayleigh quotient of the linearised, undamped system: a spring's stretch is
+// a_i.u_i + a_j.u_j and (a_i.u_i + a_j.u_j)^2 <= 2 (a_i.u_i)^2 + 2 (a_j.u_j)^2, with
+// a_i^T M_i^-1 a_i = 1/m_i (normal) and (1 + 1/c)/m_i (tangential: translation plus
+// rotation with lever R_i, I = c m R^2).  Sufficient for every packing, and exact for
+// two equal particles and for the interior of a chain of equal springs and masses.
+// contact_stiffness_sum adds one contact; packing_timestep is i's bound.
+inline double contact_stiffness_sum(double kn, double kt, double c_inertia) {
+  return kn + (1.0 + 1.0 / c_inertia) * kt;
+}
+inline double packing_timestep(double m_i, double ksum) {
+  return ksum > 0.0 ? std::sqrt(2.0 * m_i / ksum) : std::numeric_limits<double>::infinity();
+}
+
 // Instantaneous stiffnesses [N/m] of a bond (arms as springs in parallel with k0) and a linear contact.
 inline LinearStiffness bond_instantaneous_stiffness(const BondLaw& b, double L, double A_c) {
   return {b.instantaneous_kn(1.0 / L) * A_c, b.instantaneous_ks(1.0 / L) * A_c};

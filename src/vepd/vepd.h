@@ -4,4 +4,5 @@
 #include "vepd/ep_return.h"
 #include "vepd/linear_law.h"
 #include "vepd/params.h"
+#include "vepd/stability.h"
 #include "vepd/timestep.h"

@@ -91,6 +91,12 @@ def scene(args, c, name):
     c.true(f"2 ranks: the same rut-depth history ({worst:.3g} m of {scale:.3g} m, tolerance {tol:g})",
            worst <= tol * scale)
     c.true("2 ranks: the same bond counts", s["intact"] == p["intact"] and s["broken"] == p["broken"])
+
+    def bounds(prefix):
+        with open(os.path.join(work, prefix + ".log")) as f:
+            return [l for l in f if "the packing is stable below" in l]
+    b1, b2 = bounds("serial"), bounds("np2")
+    c.true(f"2 ranks: the same stability bounds of the packing ({b1[:1]} vs {b2[:1]})", b1 and b1 == b2)
     if not args.keep:
         shutil.rmtree(work, ignore_errors=True)
 

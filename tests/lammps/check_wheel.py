@@ -252,23 +252,17 @@ def start(args, c):
 
 
 def inside(args, c):
-    """Centres inside the wheel, the plate or a wall leave through the nearest face, with the
-    overlap R + depth (in.wheel_inside)."""
-    R, kn = 0.002, kn_wall(1.0e5, 0.002)
+    """Centres inside the wheel, the plate or a wall (in.wheel_inside): the particles have
+    passed through, the nearest face may be the far one, so the run stops at once and
+    names the deepest one (atom 2, 0.4 mm inside the wheel's side: overlap (R + 0.4 mm)/R
+    = 1.2 radii; the others 1.15, 1.1, 1.125)."""
     pfile = os.path.join(lmptest.HERE, "param_files", "linear_only.vepd")
-    r = lmptest.Run(args, "in.wheel_inside", variables={"pfile": pfile}).require_ok()
-    line = [l.split()[1:] for l in r.stdout.splitlines() if l.startswith("INSIDE ")]
-    c.true("printed", len(line) == 1)
-    f = list(map(float, line[0]))
-    want = [(0.0, -kn * (R + 0.0003)),     # atom 1: the wheel's bottom face, normal -y
-            (kn * (R + 0.0004), 0.0),      # atom 2: the wheel's right side, normal +x
-            (0.0, kn * (R + 0.0002)),      # atom 3: the plate's top face, normal +y
-            (kn * (R + 0.00025), 0.0)]     # atom 4: the left wall's face, normal +x
-    for k, (fx, fy) in enumerate(want):
-        c.close(f"atom {k + 1} fx", f[2 * k], fx, rtol=1e-9, atol=1e-9)
-        c.close(f"atom {k + 1} fy", f[2 * k + 1], fy, rtol=1e-9, atol=1e-9)
-    c.true(f"contacts: wheel 2, plate 1, walls 1 ({f[8]:g} {f[9]:g} {f[10]:g})",
-           f[8] == 2 and f[9] == 1 and f[10] == 1)
+    r = lmptest.Run(args, "in.wheel_inside", variables={"pfile": pfile})
+    out = r.stdout + r.stderr
+    c.true("the run stops", r.returncode != 0)
+    c.true("the message names the particle, the surface, the depth and the step",
+           "ERROR: Fix wheel/track: particle 2 has passed through the wheel (its centre is inside it, "
+           "overlap 1.2 radii) at step 0" in out)
     r.cleanup()
 
 

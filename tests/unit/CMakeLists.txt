@@ -9,7 +9,7 @@ add_executable(vepd_unit_tests
   test_geometry3d.cpp
   test_timestep.cpp
   test_sweep.cpp)
-target_link_libraries(vepd_unit_tests PRIVATE vepd_core GTest::gtest_main)
+target_link_libraries(vepd_unit_tests PRIVATE vepd_core Eigen3::Eigen GTest::gtest_main)
 target_compile_definitions(vepd_unit_tests PRIVATE PARAM_FILES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/param_files" POTENTIALS_DIR="${PROJECT_SOURCE_DIR}/potentials")
 include(GoogleTest)
 gtest_discover_tests(vepd_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -1,6 +1,13 @@
 // Time-step estimates: seed formula, stiffness bookkeeping, and the hard bound
-// checked by actually integrating the oscillators with velocity Verlet.
+// checked by actually integrating the oscillators with velocity Verlet; the packing
+// bound against the exact largest eigenfrequency of small packings (Eigen).
 #include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <array>
+#include <cstdio>
+#include <random>
+#include <vector>
 
 #include "helpers.h"
 
@@ -94,3 +101,150 @@ TEST(Timestep, HardBoundIncludesRotationForTheTangentialMode) {
 }
 
 }  // namespace
+
+// ---- the packing bound ---------------------------------------------------------
+namespace packing {
+
+struct Spring {
+  int i, j;           // j < 0: a wall
+  double kn, kt;
+  double n[2];        // unit normal, from j to i
+};
+
+// Largest omega^2 of the linearised, undamped 2D packing: DOFs (x, y, theta) per disc,
+// mass diag(m, m, c m R^2), stretches dn = (u_i - u_j).n and dt = (u_i - u_j).t -
+// (R_i th_i + R_j th_j) with t = (-n_y, n_x) (the pair style's tangential kinematics).
+double exact_omega2(const std::vector<double>& m, const std::vector<double>& R, double c,
+                    const std::vector<Spring>& springs) {
+  const int N = (int) m.size();
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(3 * N, 3 * N);
+  for (const auto& s : springs) {
+    Eigen::VectorXd bn = Eigen::VectorXd::Zero(3 * N), bt = Eigen::VectorXd::Zero(3 * N);
+    const double t[2] = {-s.n[1], s.n[0]};
+    for (int d = 0; d < 2; ++d) {
+      bn(3 * s.i + d) += s.n[d];
+      bt(3 * s.i + d) += t[d];
+      if (s.j >= 0) {
+        bn(3 * s.j + d) -= s.n[d];
+        bt(3 * s.j + d) -= t[d];
+      }
+    }
+    bt(3 * s.i + 2) -= R[s.i];
+    if (s.j >= 0) bt(3 * s.j + 2) -= R[s.j];
+    K += s.kn * bn * bn.transpose() + s.kt * bt * bt.transpose();
+  }
+  Eigen::VectorXd w(3 * N);
+  for (int i = 0; i < N; ++i) {
+    w(3 * i) = w(3 * i + 1) = 1.0 / std::sqrt(m[i]);
+    w(3 * i + 2) = 1.0 / std::sqrt(c * m[i] * R[i] * R[i]);
+  }
+  const Eigen::MatrixXd A = w.asDiagonal() * K * w.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A, Eigen::EigenvaluesOnly);
+  return es.eigenvalues().maxCoeff();
+}
+
+// The packing bound as the pair style computes it: per particle, then the smallest.
+double bound_dt(const std::vector<double>& m, double c, const std::vector<Spring>& springs) {
+  std::vector<double> ksum(m.size(), 0.0);
+  for (const auto& s : springs) {
+    ksum[s.i] += contact_stiffness_sum(s.kn, s.kt, c);
+    if (s.j >= 0) ksum[s.j] += contact_stiffness_sum(s.kn, s.kt, c);
+  }
+  double dt = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < m.size(); ++i) dt = std::min(dt, packing_timestep(m[i], ksum[i]));
+  return dt;
+}
+
+}  // namespace packing
+
+TEST(Timestep, PackingBoundIsExactForAPairAndAChain) {
+  using namespace packing;
+  const double k = 3e5, m = 2e-3;
+  // two equal discs, normal spring only: omega^2 = 2k/m, dt = 2/omega
+  std::vector<Spring> one{{0, 1, k, 0.0, {1.0, 0.0}}};
+  EXPECT_NEAR(bound_dt({m, m}, 0.5, one), 2.0 / std::sqrt(exact_omega2({m, m}, {1e-3, 1e-3}, 0.5, one)), 1e-15);
+  EXPECT_NEAR(bound_dt({m, m}, 0.5, one), hard_timestep(k, 0.0, m, m, 0.5), 1e-15);
+  // a long chain of normal springs: omega_max^2 -> 4k/m, the bound's value
+  const int N = 200;
+  std::vector<Spring> chain;
+  for (int i = 0; i + 1 < N; ++i) chain.push_back({i + 1, i, k, 0.0, {1.0, 0.0}});
+  const std::vector<double> ms(N, m), Rs(N, 1e-3);
+  const double w2 = exact_omega2(ms, Rs, 0.5, chain);
+  EXPECT_LT(w2, 4.0 * k / m);
+  EXPECT_GT(w2, 0.999 * 4.0 * k / m);
+  EXPECT_NEAR(bound_dt(ms, 0.5, chain), 2.0 / std::sqrt(4.0 * k / m), 1e-15);
+}
+
+TEST(Timestep, PackingBoundHoldsOnRandomPackingsAndIsNotFarOff) {
+  using namespace packing;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  double worst_ratio = 0.0, best_ratio = 1.0, unstable_ratio = 1.0;
+  for (int trial = 0; trial < 40; ++trial) {
+    // discs on a jittered 6 x 6 lattice, radii 1.0-1.1 mm, 2D masses rho pi R^2
+    const int nx = 6, N = nx * nx;
+    std::vector<double> x(N), y(N), R(N), m(N);
+    for (int i = 0; i < N; ++i) {
+      R[i] = 1e-3 * (1.0 + 0.1 * U(rng));
+      m[i] = 2650.0 * kPi * R[i] * R[i] * (trial % 2 ? 1.0 : 1.0 + 20.0 * U(rng));    // some heavy
+      x[i] = 2.1e-3 * (i % nx) + 0.2e-3 * U(rng);
+      y[i] = 2.1e-3 * (i / nx) + 0.2e-3 * U(rng);
+    }
+    std::vector<Spring> springs;
+    for (int i = 0; i < N; ++i)
+      for (int j = 0; j < i; ++j) {
+        const double dx = x[i] - x[j], dy = y[i] - y[j], r = std::hypot(dx, dy);
+        if (r > 1.3 * (R[i] + R[j])) continue;
+        const double kn = (0.5 + U(rng)) * 3e5;
+        springs.push_back({i, j, kn, kn / (1.0 + 2.0 * U(rng)), {dx / r, dy / r}});
+      }
+    for (int i = 0; i < nx; ++i) springs.push_back({i, -1, 3e5, 3e5 / 2.4, {0.0, 1.0}});    // a floor
+    const double dt_exact = 2.0 / std::sqrt(exact_omega2(m, R, 0.5, springs));
+    const double dt_bound = bound_dt(m, 0.5, springs);
+    ASSERT_LE(dt_bound, dt_exact * (1.0 + 1e-12)) << "trial " << trial;
+    // the two-sided bounds as the pair style accumulates them, particle by particle
+    std::vector<std::array<double, ParticleStiffness::SIZE>> acc(N);
+    for (auto& a : acc) a.fill(0.0);
+    for (const auto& sp : springs) {
+      const double n[3] = {sp.n[0], sp.n[1], 0.0}, nj[3] = {-sp.n[0], -sp.n[1], 0.0};
+      ParticleStiffness::add_contact(acc[sp.i].data(), 2, sp.kn, sp.kt, n, R[sp.i], 0.5);
+      if (sp.j >= 0) ParticleStiffness::add_contact(acc[sp.j].data(), 2, sp.kn, sp.kt, nj, R[sp.j], 0.5);
+    }
+    double lo = std::numeric_limits<double>::infinity(), hi = lo;
+    for (int i = 0; i < N; ++i) {
+      double s, u;
+      ParticleStiffness::bounds(acc[i].data(), m[i], R[i], 0.5, s, u);
+      lo = std::min(lo, s);
+      hi = std::min(hi, u);
+    }
+    ASSERT_DOUBLE_EQ(lo, dt_bound);
+    ASSERT_GE(hi, dt_exact * (1.0 - 1e-12)) << "trial " << trial;
+    unstable_ratio = std::max(unstable_ratio, hi / dt_exact);
+    worst_ratio = std::max(worst_ratio, dt_bound / dt_exact);
+    best_ratio = std::min(best_ratio, dt_bound / dt_exact);
+  }
+  // sufficient, and within a factor 3 of the true limit on these packings
+  EXPECT_GT(best_ratio, 1.0 / 3.0);
+  EXPECT_LT(unstable_ratio, 2.0);
+  std::printf("packing bound / exact stability limit: %.3f .. %.3f; unstable bound / exact <= %.3f\n",
+              best_ratio, worst_ratio, unstable_ratio);
+}
+
+TEST(Timestep, UnstableBoundOfOneContactIsTheWallOscillator3D) {
+  // one particle's block with one contact: the other held, i.e. the particle against a
+  // wall: omega^2 = max(kn, kt (1 + 1/c)) / m, along any normal (both tangents in 3D)
+  const double kn = 3e5, kt = kn / 2.4, m = 2e-3, R = 1e-3;
+  for (int dim : {2, 3})
+    for (const auto& nv : {std::array<double, 3>{1, 0, 0}, std::array<double, 3>{0.6, 0.0, 0.8},
+                           std::array<double, 3>{0.48, 0.6, 0.64}}) {
+      if (dim == 2 && nv[2] != 0.0) continue;
+      const double c = dim == 2 ? 0.5 : 0.4;
+      std::array<double, ParticleStiffness::SIZE> acc{};
+      ParticleStiffness::add_contact(acc.data(), dim, kn, kt, nv.data(), R, c);
+      double s, u;
+      ParticleStiffness::bounds(acc.data(), m, R, c, s, u);
+      EXPECT_NEAR(u, hard_timestep(kn, kt, m, 0.0, c), 1e-12 * u) << dim;
+      EXPECT_LE(s, hard_timestep(kn, kt, m, m, c));    // two free particles: the stable bound holds
+      EXPECT_GE(u, hard_timestep(kn, kt, m, m, c));
+    }
+}
