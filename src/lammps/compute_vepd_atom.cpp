@@ -1,5 +1,6 @@
-/* asphalt-dem: compute vepd/atom.  Columns: 1 intact bonds, 2 bonds broken so far,
-   3 largest D_ve, 4 largest D_ep among the atom's intact bonds (last force evaluation). */
+/* asphalt-dem: compute vepd/atom (docs/commands/compute_vepd_atom.md).  Columns:
+   1 intact bonds, 2 bonds broken so far, 3 largest D_ve, 4 largest D_ep among the
+   atom's intact bonds (last force evaluation). */
 
 #include "compute_vepd_atom.h"
 

@@ -1,4 +1,4 @@
-/* asphalt-dem: compute vepd/bonds.  See docs/commands/pair_gran_vepd.md (Outputs). */
+/* asphalt-dem: compute vepd/bonds.  See docs/commands/compute_vepd_bonds.md. */
 
 #include "compute_vepd_bonds.h"
 

@@ -1,4 +1,4 @@
-/* asphalt-dem: compute vepd/local.  Columns (docs/commands/compute_vepd.md):
+/* asphalt-dem: compute vepd/local.  Columns (docs/commands/compute_vepd_local.md):
    1 id_i, 2 id_j, 3 category (as in compute vepd/bonds, from 1), 4 bonded (1 intact bond,
    0 contact of the linear law), 5 normal force on i (> 0 compression, < 0 tension),
    6 |shear force|, 7 D_ve, 8 D_ep, 9 plastic normal displacement u_p^n,
