@@ -33,5 +33,6 @@ if(ASPHALT_DEM_WITH_LAMMPS)
   include(LammpsHeaders)  # Debian's LAMMPS + the matching full source headers
   add_subdirectory(src/lammps)
   add_subdirectory(tests/lammps)
+  add_subdirectory(tests/docs)    # the command pages: every example runs
   add_subdirectory(tests/cmake)
 endif()
