@@ -32,8 +32,8 @@ vepd::ParameterSet asphalt_dem::read_parameters(LAMMPS *lmp, const std::string &
   MPI_Bcast(&ok, 1, MPI_INT, 0, world);
   if (!ok)
     lmp->error->all(FLERR,
-                    "{}: cannot open parameter file {} (give a path, or put it in a folder "
-                    "named by the LAMMPS_POTENTIALS environment variable)",
+                    "{}: cannot open parameter file {} (give its path, absolute or from the "
+                    "working directory, e.g. the project's potentials/AC10.vepd)",
                     who, file);
   int len = (int) text.size();
   MPI_Bcast(&len, 1, MPI_INT, 0, world);

@@ -15,7 +15,8 @@ class LAMMPS;
 
 namespace asphalt_dem {
 
-// Rank 0 reads the file (found as a path or in $LAMMPS_POTENTIALS), every rank parses
+// Rank 0 reads the file (a path, or where LAMMPS's potential-file search finds it:
+// Debian's build looks only in /usr/share/lammps/potentials), every rank parses
 // the same text, so that every rank stops alike on an error.  `who` starts each error
 // message ("Pair coeff for gran/vepd").  `path` receives the path that was read.
 vepd::ParameterSet read_parameters(LAMMPS_NS::LAMMPS *lmp, const std::string &file,
