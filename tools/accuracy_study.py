@@ -1,15 +1,25 @@
 #!/usr/bin/env python3
-"""Error against run time of a wheel-tracking scene (issue 7, first version): runs a
-deck of examples/ at a ladder of numerical settings -- density (mass) scaling factor and
-time step -- and reports, for each, the wall time and the error against the most
-accurate run (the first of the ladder): rut depth over time (largest and RMS, relative
-to the final rut depth of the reference), intact bonds at the end, wall forces.
-Writes a markdown table and a log-log PNG of error against run time.
-  accuracy_study.py --sample FILE [--scene confined] [--time 0.2]
-                    [--ladder 1:1e-6,100:1e-5,1e4:1e-4] [--out study]"""
+"""Error against run time of a wheel-tracking scene (issue 7).  Runs a deck of examples/
+at a ladder of numerical settings -- density (mass) scaling factor and time step -- and
+reports, for each, the wall time and the error against the most accurate run (the first
+of the ladder): the rut-depth history (largest and RMS difference over time, relative to
+the reference's final rut depth; the largest also after the first 10 % of the loading,
+once the load is taken up), intact bonds at the end, the wall forces (confined) or the
+lateral deformation (unconfined) at the end.  Writes a markdown table, a JSON file (read
+by tools/expected_error.py, which the decks call at their end) and a log-log PNG of
+error against run time.
+
+  accuracy_study.py --sample FILE [--scene confined] [--time 20]
+                    [--ladder 1:0.5c,100:0.5c,1e4:0.5c,1e4:0.9c] [--out study]
+
+A ladder entry is mscale:dt, dt in seconds or as a fraction of the critical estimate
+("0.5c"): the packing's guaranteed-stable time step that pair gran/vepd prints at
+set-up, at that density scaling (it grows with sqrt(mscale))."""
 
 import argparse
+import json
 import os
+import re
 import subprocess
 import sys
 import time
@@ -26,72 +36,121 @@ def load(path):
     return {k: d[:, i] for i, k in enumerate(head)}
 
 
-def run(lmp, scene, sample, t_load, mscale, dt, prefix, rows=200):
+def deck_cmd(lmp, scene, sample, t_load, mscale, dt, prefix, every):
+    return [*lmp.split(), "-in", f"in.{scene}", "-var", "sample", os.path.abspath(sample),
+            "-var", "time", repr(t_load), "-var", "mscale", repr(mscale), "-var", "dt", repr(dt),
+            "-var", "every", str(every), "-var", "prefix", os.path.abspath(prefix),
+            "-log", os.path.abspath(prefix) + ".log", "-screen", "none", "-nocite"]
+
+
+def critical(lmp, scene, sample, mscale, work):
+    """The packing's guaranteed-stable time step at this density scaling (0-step run)."""
+    prefix = os.path.join(work, f"probe_{mscale:g}")
+    subprocess.run(deck_cmd(lmp, scene, sample, 0.0, mscale, 1e-9, prefix, 1),
+                   cwd=os.path.join(ROOT, "examples", scene), check=True)
+    with open(prefix + ".log") as f:
+        m = re.search(r"the packing is stable below (\S+)", f.read())
+    if not m:
+        sys.exit("accuracy_study.py: pair gran/vepd printed no stability bound")
+    return float(m.group(1))
+
+
+def run(lmp, scene, sample, t_load, mscale, dt, prefix, rows=400):
     every = max(1, int(round(t_load / dt / rows)))
-    cmd = [*lmp.split(), "-in", f"in.{scene}", "-var", "sample", os.path.abspath(sample),
-           "-var", "time", str(t_load), "-var", "mscale", str(mscale), "-var", "dt", str(dt),
-           "-var", "every", str(every), "-var", "prefix", os.path.abspath(prefix),
-           "-log", os.path.abspath(prefix) + ".log", "-screen", "none", "-nocite"]
     t0 = time.time()
-    subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", scene), check=True)
+    subprocess.run(deck_cmd(lmp, scene, sample, t_load, mscale, dt, prefix, every),
+                   cwd=os.path.join(ROOT, "examples", scene), check=True)
     return time.time() - t0, load(prefix + ".rut.dat")
 
 
-def errors(ref, d):
+def errors(ref, d, scene):
     t = ref["t"]
     rut = np.interp(t, d["t"], d["rut_contact"])
     scale = abs(ref["rut_contact"][-1]) or 1.0
     e = (rut - ref["rut_contact"]) / scale
-    wall = max(abs(ref["wall_right"][-1]), 1e-30)
-    return {"rut_max": float(np.max(np.abs(e))), "rut_rms": float(np.sqrt(np.mean(e * e))),
-            "rut_end": float(e[-1]),
-            "intact": int(d["intact"][-1] - ref["intact"][-1]),
-            "wall": float((d["wall_right"][-1] - ref["wall_right"][-1]) / wall)}
+    late = t >= 0.1 * t[-1]
+    out = {"rut_max": float(np.max(np.abs(e))), "rut_rms": float(np.sqrt(np.mean(e * e))),
+           "rut_max_late": float(np.max(np.abs(e[late]))), "rut_end": float(e[-1]),
+           "intact": int(d["intact"][-1] - ref["intact"][-1])}
+    if scene.startswith("confined"):
+        a, b = ref["wall_left"][-1] - ref["wall_right"][-1], d["wall_left"][-1] - d["wall_right"][-1]
+    else:
+        a, b = ref["lateral_left"][-1] + ref["lateral_right"][-1], d["lateral_left"][-1] + d["lateral_right"][-1]
+    out["side"] = float((b - a) / a) if a else 0.0
+    return out
+
+
+def parse_ladder(text):
+    out = []
+    for item in text.split(","):
+        ms, dt = item.split(":")
+        out.append((float(ms), dt))
+    return out
 
 
 def main(argv=None):
     p = argparse.ArgumentParser()
     p.add_argument("--sample", required=True)
     p.add_argument("--scene", default="confined")
-    p.add_argument("--time", type=float, default=0.2, help="loading time of each run (s)")
-    p.add_argument("--ladder", default="1:1e-6,100:1e-5,1e4:1e-4",
-                   help="mscale:dt pairs, the first is the reference")
+    p.add_argument("--time", type=float, default=20.0, help="loading time of each run (s)")
+    p.add_argument("--ladder", default="1:0.5c,100:0.5c,1e3:0.5c,1e4:0.5c,1e4:0.9c,1e5:0.5c,1e6:0.5c",
+                   help="mscale:dt entries (dt in s, or a fraction of the critical estimate: 0.5c); "
+                        "the first is the reference")
     p.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
     p.add_argument("--out", default="study")
     a = p.parse_args(argv)
-    ladder = [(float(x.split(":")[0]), float(x.split(":")[1])) for x in a.ladder.split(",")]
+    work = os.path.dirname(os.path.abspath(a.out)) or "."
+    ladder = []
+    for ms, dt in parse_ladder(a.ladder):
+        if dt.endswith("c"):
+            crit = critical(a.lmp, a.scene, a.sample, ms, work)
+            ladder.append((ms, float(dt[:-1]) * crit, float(dt[:-1])))
+        else:
+            ladder.append((ms, float(dt), None))
     results = []
-    for k, (ms, dt) in enumerate(ladder):
+    for k, (ms, dt, frac) in enumerate(ladder):
         wall, d = run(a.lmp, a.scene, a.sample, a.time, ms, dt, f"{a.out}_{k}")
-        results.append((ms, dt, wall, d))
-        print(f"run {k}: mscale {ms:g}, dt {dt:g} s: {wall:.1f} s", file=sys.stderr)
-    ref = results[0][3]
-    lines = [f"| density scaling | dt (s) | wall time (s) | speed-up | rut depth error max | RMS | at the end | intact bonds (diff) | right-wall force (rel. diff) |",
-             "|---|---|---|---|---|---|---|---|---|"]
-    pts = []
-    for ms, dt, wall, d in results:
-        e = errors(ref, d)
-        pts.append((wall, e["rut_max"]))
-        lines.append(f"| {ms:g} | {dt:g} | {wall:.1f} | {results[0][2] / wall:.1f} | {100 * e['rut_max']:.2f} % | "
-                     f"{100 * e['rut_rms']:.2f} % | {100 * e['rut_end']:+.2f} % | {e['intact']:+d} | {100 * e['wall']:+.2f} % |")
-    table = "\n".join(lines)
-    print(table)
+        results.append((ms, dt, frac, wall, d))
+        print(f"run {k}: mscale {ms:g}, dt {dt:.4g} s: {wall:.1f} s", file=sys.stderr)
+    ref = results[0][4]
+    side = "wall-force difference" if a.scene.startswith("confined") else "lateral deformation"
+    lines = [f"| density scaling | dt (s) | dt / critical | wall time (s) | speed-up | rut error max | "
+             f"max after 10 % | RMS | at the end | intact bonds (diff) | {side} at the end (rel. diff) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    table = []
+    for ms, dt, frac, wall, d in results:
+        e = errors(ref, d, a.scene)
+        table.append({"mscale": ms, "dt": dt, "dt_fraction": frac, "wall": wall, **e})
+        fr = f"{frac:g}" if frac is not None else "–"
+        lines.append(f"| {ms:g} | {dt:.3g} | {fr} | {wall:.1f} | {results[0][3] / wall:.1f} | "
+                     f"{100 * e['rut_max']:.2f} % | {100 * e['rut_max_late']:.2f} % | {100 * e['rut_rms']:.2f} % | "
+                     f"{100 * e['rut_end']:+.2f} % | {e['intact']:+d} | {100 * e['side']:+.2f} % |")
+    text = "\n".join(lines)
+    print(text)
     with open(a.out + ".md", "w") as f:
-        f.write(table + "\n")
+        f.write(text + "\n")
+    with open(a.out + ".json", "w") as f:
+        json.dump({"scene": a.scene, "sample": os.path.basename(a.sample), "time": a.time,
+                   "final_rut_reference": float(ref["rut_contact"][-1]), "runs": table}, f, indent=1)
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(5.5, 4))
-    for (ms, dt, wall, d), (w, e) in zip(results[1:], pts[1:]):
-        ax.loglog(w, max(e, 1e-6), "o")
-        ax.annotate(f"x{ms:g}, dt {dt:g}", (w, max(e, 1e-6)), fontsize=8)
-    ax.set_xlabel("wall time (s)")
-    ax.set_ylabel("largest rut-depth error (relative)")
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    for row in table[1:]:
+        for key, mk, lab in (("rut_max", "o", "largest"), ("rut_rms", "s", "RMS")):
+            ax.loglog(row["wall"], max(row[key], 1e-5), mk, color="C0" if key == "rut_max" else "C1",
+                      label=lab if row is table[1] else None)
+        ax.annotate(f"x{row['mscale']:g}, dt {row['dt']:.2g}", (row["wall"], max(row["rut_max"], 1e-5)), fontsize=7)
+    ax.axvline(table[0]["wall"], color="grey", lw=0.8, ls="--")
+    ax.text(table[0]["wall"], ax.get_ylim()[0], " reference", rotation=90, va="bottom", fontsize=7, color="grey")
+    ax.set_xlabel("wall time (s, one core)")
+    ax.set_ylabel("rut-depth error (relative to the final rut depth)")
     ax.set_title(f"{a.scene}: error against run time ({a.time:g} s of loading)")
+    ax.legend(fontsize=8)
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     fig.savefig(a.out + ".png", dpi=110)
-    print(f"table: {a.out}.md, plot: {a.out}.png", file=sys.stderr)
+    print(f"table: {a.out}.md, {a.out}.json, plot: {a.out}.png", file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -24,26 +24,12 @@ namespace {
 // F_k: the damping opposes the velocity, so it shrinks F_k while F_k accelerates the
 // particle (F_k v_k > 0) and grows it while F_k brakes it (F_k v_k < 0); no damping at
 // rest or without force (sign(0) = 0, as in PFC).
-inline double damped(double f, double v, double gamma)
-{
-  const double p = f * v;
-  if (p > 0.0) return f * (1.0 - gamma);
-  if (p < 0.0) return f * (1.0 + gamma);
-  return f;
-}
-
-// The same rule with the sign of F_k v_k given (the one recorded at the last step).
-inline double damped_sign(double f, double sign, double gamma)
-{
-  return f * (1.0 - gamma * sign);
-}
-
-// sign of F_k v_k as used by damped(); UNKNOWN: not recorded yet
+// sign of F_k v_k (0 if it is 0 or NaN); UNKNOWN: not recorded yet
 constexpr double UNKNOWN = 2.0;
 inline double power_sign(double f, double v)
 {
   const double p = f * v;
-  return (p > 0.0) ? 1.0 : ((p < 0.0) ? -1.0 : 0.0);
+  return (double) (p > 0.0) - (double) (p < 0.0);
 }
 
 }    // namespace
@@ -182,38 +168,26 @@ void FixDampingCundall::apply(bool resume)
     input->variable->compute_atom(scale_ivar, igroup, atom_scale, 1, 0);
   }
 
-  double **f = atom->f;
-  double **v = atom->v;
+  // f_k (1 - g sign(f_k v_k)) (Eq. 1), branch-free; a resumed run uses the signs of the
+  // last step before the restart (see setup)
+  double **f = atom->f, **v = atom->v, **t = atom->torque, **w = atom->omega;
+  // 2D: forces in the plane, torques about z (the others stay 0 under enforce2d)
+  const int fend = domain->dimension == 2 ? 2 : 3, tbegin = domain->dimension == 2 ? 2 : 0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double s = (scale_ivar >= 0) ? atom_scale[i] : type_scale[type[i]];
     const double g = MIN(gamma_lin * s, 1.0);    // a scale may not reverse the force
-    for (int k = 0; k < 3; k++) {
-      if (resume && signs[i][k] != UNKNOWN) {
-        f[i][k] = damped_sign(f[i][k], signs[i][k], g);
-      } else {
-        signs[i][k] = power_sign(f[i][k], v[i][k]);
-        f[i][k] = damped(f[i][k], v[i][k], g);
-      }
+    const double ga = MIN(gamma_ang * s, 1.0);
+    double *const sg = signs[i];
+    for (int k = 0; k < fend; k++) {
+      if (!(resume && sg[k] != UNKNOWN)) sg[k] = power_sign(f[i][k], v[i][k]);
+      f[i][k] *= 1.0 - g * sg[k];
     }
-  }
-
-  if (gamma_ang > 0.0) {
-    double **t = atom->torque;
-    double **w = atom->omega;
-    for (int i = 0; i < nlocal; i++) {
-      if (!(mask[i] & groupbit)) continue;
-      const double s = (scale_ivar >= 0) ? atom_scale[i] : type_scale[type[i]];
-      const double g = MIN(gamma_ang * s, 1.0);
-      for (int k = 0; k < 3; k++) {
-        if (resume && signs[i][3 + k] != UNKNOWN) {
-          t[i][k] = damped_sign(t[i][k], signs[i][3 + k], g);
-        } else {
-          signs[i][3 + k] = power_sign(t[i][k], w[i][k]);
-          t[i][k] = damped(t[i][k], w[i][k], g);
-        }
+    if (gamma_ang > 0.0)
+      for (int k = tbegin; k < 3; k++) {
+        if (!(resume && sg[3 + k] != UNKNOWN)) sg[3 + k] = power_sign(t[i][k], w[i][k]);
+        t[i][k] *= 1.0 - ga * sg[3 + k];
       }
-    }
   }
 }
 

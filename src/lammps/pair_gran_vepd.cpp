@@ -487,9 +487,12 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
       const bool bonded = (cat.law == VEPD) && vepd::BondLaw::intact(st);
       if (!bonded && rsq >= radsum * radsum) {
         // apart and not bonded: nothing acts, the history (a broken bond's too: its
-        // memory of the bonding distance ends when the disks separate) is dropped
-        touch[jj] = 0;
-        for (int k = 0; k < size_history; k++) hist[k] = 0.0;
+        // memory of the bonding distance ends when the disks separate) is dropped --
+        // once: most pairs of the list are such (the skin), and stay so
+        if (touch[jj]) {
+          touch[jj] = 0;
+          for (int k = 0; k < size_history; k++) hist[k] = 0.0;
+        }
         continue;
       }
       touch[jj] = 1;
@@ -500,20 +503,21 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
       const double overlap = radsum - r;
 
       // relative velocity of the contact point of i w.r.t. j, tangential part
-      const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-      const double vnnr = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
-      const double wr[3] = {radi * omega[i][0] + radj * omega[j][0],
-                            radi * omega[i][1] + radj * omega[j][1],
-                            radi * omega[i][2] + radj * omega[j][2]};
+      // (2D: in the plane, spins about z: v_z = omega_x = omega_y = 0 under enforce2d)
       double dus[3] = {0.0, 0.0, 0.0};
       if (history_update) {
-        const double vtr[3] = {vr[0] - n[0] * vnnr - (wr[1] * n[2] - wr[2] * n[1]),
-                               vr[1] - n[1] * vnnr - (wr[2] * n[0] - wr[0] * n[2]),
-                               vr[2] - n[2] * vnnr - (wr[0] * n[1] - wr[1] * n[0])};
-        if (DIM == 2)
-          dus[0] = (-n[1] * vtr[0] + n[0] * vtr[1]) * dt;    // along t = (-n_y, n_x)
-        else
-          for (int k = 0; k < 3; k++) dus[k] = vtr[k] * dt;
+        if constexpr (DIM == 2) {
+          const double vt = -n[1] * (v[i][0] - v[j][0]) + n[0] * (v[i][1] - v[j][1]);
+          dus[0] = (vt - (radi * omega[i][2] + radj * omega[j][2])) * dt;    // along t = (-n_y, n_x)
+        } else {
+          const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+          const double vnnr = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+          const double wr[3] = {radi * omega[i][0] + radj * omega[j][0], radi * omega[i][1] + radj * omega[j][1],
+                                radi * omega[i][2] + radj * omega[j][2]};
+          dus[0] = (vr[0] - n[0] * vnnr - (wr[1] * n[2] - wr[2] * n[1])) * dt;
+          dus[1] = (vr[1] - n[1] * vnnr - (wr[2] * n[0] - wr[0] * n[2])) * dt;
+          dus[2] = (vr[2] - n[2] * vnnr - (wr[0] * n[1] - wr[1] * n[0])) * dt;
+        }
       }
 
       const double Ac = (DIM == 2) ? vepd::contact_area_2d(rmin, thickness) : vepd::contact_area_3d(rmin);
@@ -574,23 +578,27 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
       }
 
       const double fx = n[0] * fn + fs[0], fy = n[1] * fn + fs[1], fz = n[2] * fn + fs[2];
+      const double di = radi - 0.5 * overlap, dj = radj - 0.5 * overlap;    // lever arms
+      const bool jforce = newton_pair || j < nlocal;
       f[i][0] += fx;
       f[i][1] += fy;
-      f[i][2] += fz;
-      const double tor[3] = {n[1] * fs[2] - n[2] * fs[1], n[2] * fs[0] - n[0] * fs[2],
-                             n[0] * fs[1] - n[1] * fs[0]};
-      const double di = radi - 0.5 * overlap;    // lever arm to the contact point
-      torque[i][0] -= di * tor[0];
-      torque[i][1] -= di * tor[1];
-      torque[i][2] -= di * tor[2];
-      if (newton_pair || j < nlocal) {
+      if (jforce) {
         f[j][0] -= fx;
         f[j][1] -= fy;
-        f[j][2] -= fz;
-        const double dj = radj - 0.5 * overlap;
-        torque[j][0] -= dj * tor[0];
-        torque[j][1] -= dj * tor[1];
-        torque[j][2] -= dj * tor[2];
+      }
+      if constexpr (DIM == 2) {
+        const double tz = n[0] * fs[1] - n[1] * fs[0];
+        torque[i][2] -= di * tz;
+        if (jforce) torque[j][2] -= dj * tz;
+      } else {
+        const double tor[3] = {n[1] * fs[2] - n[2] * fs[1], n[2] * fs[0] - n[0] * fs[2],
+                               n[0] * fs[1] - n[1] * fs[0]};
+        f[i][2] += fz;
+        for (int k = 0; k < 3; k++) torque[i][k] -= di * tor[k];
+        if (jforce) {
+          f[j][2] -= fz;
+          for (int k = 0; k < 3; k++) torque[j][k] -= dj * tor[k];
+        }
       }
       if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
     }

@@ -59,6 +59,7 @@ BondLaw::BondLaw(const VepdParams& p, int dim, double dt) : p_(p), dim_(dim) {
   ve_inv_ = narms_ > 0 ? 1.0 / p_.ve_ratio : 1.0;
   kr_inv_ = 1.0 / p_.k_ratio;
   B_ = p_.B;
+  powB_ = PowerB(p_.B);
   smn_inv_ = dmg_ ? 1.0 / p_.sigma_max_n : 0.0;
   sms_inv_ = dmg_ ? 1.0 / p_.sigma_max_s : 0.0;
   Dbreak_ = 1.0 - p_.break_eps;

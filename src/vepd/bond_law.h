@@ -62,6 +62,29 @@ struct BondOutput {
 };
 
 // Offsets into the state array.
+// x^B of Eq. 11 without std::pow for the exponents a parameter set is likely to use
+// (1, 2, 3, 0.5, 1.5, 2.5): pow was 4 % of a production run's instructions.
+struct PowerB {
+  double B = 1.0;
+  int kind = 0;    // 0 pow, 1 x, 2 x^2, 3 x^3, 4 sqrt, 5 x sqrt, 6 x^2 sqrt
+  explicit PowerB(double b = 1.0) : B(b) {
+    const double known[] = {1.0, 2.0, 3.0, 0.5, 1.5, 2.5};
+    for (int k = 0; k < 6; ++k)
+      if (b == known[k]) kind = k + 1;
+  }
+  double operator()(double x) const {  // x > 0
+    switch (kind) {
+      case 1: return x;
+      case 2: return x * x;
+      case 3: return x * x * x;
+      case 4: return std::sqrt(x);
+      case 5: return x * std::sqrt(x);
+      case 6: return x * x * std::sqrt(x);
+      default: return std::pow(x, B);
+    }
+  }
+};
+
 struct Layout {
   int ns = 1, narms = 0;
   bool dve_on = false;
@@ -151,6 +174,7 @@ class BondLaw {
   double ve_inv_ = 1.0;       // 1/ve_ratio
   double kr_inv_ = 1.0;       // 1/k_ratio
   double dtT_ = 0.0, B_ = 1.0, smn_inv_ = 0.0, sms_inv_ = 0.0;
+  PowerB powB_;
   double Dbreak_ = 1.0 - 1e-3;
   EpConst ep_;
   BondKernel kernel_ = nullptr;
@@ -218,7 +242,8 @@ void ep_advance(const EpConst& c, double k, double ks, int maxdepth, double& en,
 //   D1 = D0 + dt T X(D1)^B,  X(D) = <(1-D) Pn - 1> + <(1-D) Ps - 1>,
 //   Pn = <S_n>/sigma_max_n, Ps = |S_s|/sigma_max_s.
 // X decreases with D, so the equation has exactly one root in [D0, min(D0 + dt T X(D0)^B, 1 - 1/max P)].
-inline double ve_damage_step(double D0, double dtT, double B, double Pn, double Ps, int& iters) {
+inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn, double Ps, int& iters) {
+  const double B = pw.B;
   auto X = [&](double D, double& dX) {
     const double y = 1.0 - D;
     double x = 0.0;
@@ -232,13 +257,13 @@ inline double ve_damage_step(double D0, double dtT, double B, double Pn, double 
   if (!(X0 > 0.0)) return D0;
   const double Pmax = std::fmax(Pn, Ps);
   const double Dstar = 1.0 - 1.0 / Pmax;  // X(Dstar) = 0, Dstar > D0
-  const double inc0 = dtT * std::pow(X0, B);
+  const double inc0 = dtT * pw(X0);
   double hi = D0 + inc0;
   if (!(hi < Dstar)) hi = Dstar;
   auto g = [&](double D) {
     double dX;
     const double x = X(D, dX);
-    const double xb = (x > 0.0) ? std::pow(x, B) : 0.0;
+    const double xb = (x > 0.0) ? pw(x) : 0.0;
     const double dxb = (x > 0.0) ? B * xb / x * dX : 0.0;
     return Eval{D - D0 - dtT * xb, 1.0 - dtT * dxb};
   };
@@ -292,7 +317,7 @@ void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const d
     const double Pn = (Sn > 0.0 ? Sn : 0.0) * L.smn_inv_, Ps = std::sqrt(ss2) * L.sms_inv_;
     if ((1.0 - D0) * Pn > 1.0 || (1.0 - D0) * Ps > 1.0) {
       int it = 0;
-      const double D1 = ve_damage_step(D0, L.dtT_, L.B_, Pn, Ps, it);
+      const double D1 = ve_damage_step(D0, L.dtT_, L.powB_, Pn, Ps, it);
       if (stats) { stats->ve_damage_solves++; stats->ve_damage_iterations += it; }
       st[lay.dve] = D1;
       D0 = D1;

@@ -305,3 +305,11 @@ TEST(BondEvaluate, MatchesUpdateWithoutAdvancing) {
     EXPECT_NE(up.sig_n, 0.0);
   }
 }
+
+TEST(VeDamage, PowerOfTheDamageLawMatchesPow) {
+  for (double B : {1.0, 2.0, 3.0, 0.5, 1.5, 2.5, 1.7, 0.3}) {
+    const vepd::PowerB p(B);
+    EXPECT_EQ(p.kind == 0, B == 1.7 || B == 0.3) << B;
+    for (double x : {1e-12, 0.3, 1.0, 2.7, 1e6}) EXPECT_NEAR(p(x), std::pow(x, B), 4e-16 * std::pow(x, B)) << B << " " << x;
+  }
+}
