@@ -43,11 +43,11 @@ def deck_cmd(lmp, scene, sample, t_load, mscale, dt, prefix, every):
             "-log", os.path.abspath(prefix) + ".log", "-screen", "none", "-nocite"]
 
 
-def critical(lmp, scene, sample, mscale, work):
+def critical(lmp, examples, scene, sample, mscale, work):
     """The packing's guaranteed-stable time step at this density scaling (0-step run)."""
     prefix = os.path.join(work, f"probe_{mscale:g}")
     subprocess.run(deck_cmd(lmp, scene, sample, 0.0, mscale, 1e-9, prefix, 1),
-                   cwd=os.path.join(ROOT, "examples", scene), check=True)
+                   cwd=os.path.join(examples, scene), check=True)
     with open(prefix + ".log") as f:
         m = re.search(r"the packing is stable below (\S+)", f.read())
     if not m:
@@ -55,12 +55,19 @@ def critical(lmp, scene, sample, mscale, work):
     return float(m.group(1))
 
 
-def run(lmp, scene, sample, t_load, mscale, dt, prefix, rows=400):
+def run(lmp, examples, scene, sample, t_load, mscale, dt, prefix, reuse, rows=400):
+    """Wall time and rut.dat of one run.  reuse: a complete PREFIX.rut.dat of an earlier
+    study is taken as it is, with its last CPU time as the wall time."""
+    path = prefix + ".rut.dat"
+    if reuse and os.path.exists(path):
+        d = load(path)
+        if len(d["t"]) and d["t"][-1] >= t_load - 2 * dt:
+            return float(d["cpu"][-1]), d
     every = max(1, int(round(t_load / dt / rows)))
     t0 = time.time()
     subprocess.run(deck_cmd(lmp, scene, sample, t_load, mscale, dt, prefix, every),
-                   cwd=os.path.join(ROOT, "examples", scene), check=True)
-    return time.time() - t0, load(prefix + ".rut.dat")
+                   cwd=os.path.join(examples, scene), check=True)
+    return time.time() - t0, load(path)
 
 
 def errors(ref, d, scene):
@@ -98,18 +105,22 @@ def main(argv=None):
                         "the first is the reference")
     p.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
     p.add_argument("--out", default="study")
+    p.add_argument("--examples", default=os.path.join(ROOT, "examples"),
+                   help="the examples folder to run (a copy keeps a long study safe from edits: "
+                        "LAMMPS reads a deck as it goes)")
+    p.add_argument("--reuse", action="store_true", help="keep complete runs of an earlier study with the same --out")
     a = p.parse_args(argv)
     work = os.path.dirname(os.path.abspath(a.out)) or "."
     ladder = []
     for ms, dt in parse_ladder(a.ladder):
         if dt.endswith("c"):
-            crit = critical(a.lmp, a.scene, a.sample, ms, work)
+            crit = critical(a.lmp, a.examples, a.scene, a.sample, ms, work)
             ladder.append((ms, float(dt[:-1]) * crit, float(dt[:-1])))
         else:
             ladder.append((ms, float(dt), None))
     results = []
     for k, (ms, dt, frac) in enumerate(ladder):
-        wall, d = run(a.lmp, a.scene, a.sample, a.time, ms, dt, f"{a.out}_{k}")
+        wall, d = run(a.lmp, a.examples, a.scene, a.sample, a.time, ms, dt, f"{a.out}_{k}", a.reuse)
         results.append((ms, dt, frac, wall, d))
         print(f"run {k}: mscale {ms:g}, dt {dt:.4g} s: {wall:.1f} s", file=sys.stderr)
     ref = results[0][4]

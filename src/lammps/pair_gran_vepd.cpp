@@ -72,6 +72,11 @@ PairGranVepd::PairGranVepd(LAMMPS *lmp) :
 {
   single_enable = 1;
   static_assert(vepd::ParticleStiffness::SIZE >= NATOM, "reverse communication buffer");
+  // compute pair gran/vepd: [1] the packing's guaranteed-stable time step, [2] its
+  // stability limit, both from the last run's set-up (summed over ranks: rank 0 holds them)
+  nextra = 2;
+  pvector = new double[nextra];
+  pvector[0] = pvector[1] = 0.0;
   comm_reverse = vepd::ParticleStiffness::SIZE;
   single_extra = 10;
   svector = new double[single_extra];
@@ -95,6 +100,7 @@ PairGranVepd::~PairGranVepd()
     modify->delete_fix(HISTORY_ID);
   memory->destroy(tally);
   delete[] svector;
+  delete[] pvector;
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -676,6 +682,8 @@ void PairGranVepd::check_packing_timestep()
                    lin_overlap[1]);
   if (out[0].dt >= std::numeric_limits<double>::max()) return;
   dt_packing = out[0].dt;
+  pvector[0] = comm->me == 0 ? out[0].dt : 0.0;
+  pvector[1] = comm->me == 0 ? out[1].dt : 0.0;
   const double dt = update->dt;
   if (comm->me == 0)
     utils::logmesg(lmp,

@@ -1,0 +1,61 @@
+"""tools/expected_error.py on a synthetic study: which studied run bounds which settings."""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOOL = os.path.join(HERE, "..", "..", "tools", "expected_error.py")
+sys.path.insert(0, HERE)
+from checks import Checks  # noqa: E402
+
+check = Checks("expected_error")
+
+
+def row(ms, frac, err):
+    return {"mscale": ms, "dt": 1e-6, "dt_fraction": frac, "wall": 1.0, "rut_max": err, "rut_max_late": err / 2,
+            "rut_rms": err / 4, "rut_end": err / 8, "intact": 0, "side": 0.0}
+
+
+study = {"scene": "confined", "sample": "s.data", "time": 20.0, "final_rut_reference": 5e-4,
+         "runs": [row(1, 0.5, 0.0), row(100, 0.5, 0.01), row(1e4, 0.5, 0.03), row(1e4, 0.9, 0.05)]}
+with tempfile.TemporaryDirectory() as d:
+    path = os.path.join(d, "confined.json")
+    with open(path, "w") as f:
+        json.dump(study, f)
+
+    def run(ms, dt, crit=1.0, time=None, out=None):
+        cmd = [sys.executable, TOOL, "--scene", "confined", "--study", path, "--mscale", str(ms), "--dt", str(dt),
+               "--critical", str(crit)]
+        if time is not None:
+            cmd += ["--time", str(time)]
+        if out:
+            cmd += ["--out", out]
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        check(f"exit 0 ({r.stderr.strip()})", r.returncode == 0)
+        return r.stdout
+
+    o = run(1e4, 0.5)
+    check("a studied setting: its error", "rut depth within 3 %" in o and "(studied;" in o)
+    o = run(1e4, 0.7)
+    check("a smaller time step than a studied one: bounded by it", "within 5 %" in o and "dt = 0.9 x critical" in o)
+    o = run(1e3, 0.5)
+    check("between two scalings: the larger bounds it", "within 3 %" in o and "density scaling 10000" in o)
+    o = run(1e5, 0.5)
+    check("above the largest scaling: outside", "outside the studied range" in o and "above the largest" in o)
+    o = run(1e4, 1.2)
+    check("a larger time step than studied: outside", "outside the studied range" in o and "above the studied 0.9" in o)
+    o = run(1, 0.3)
+    check("the reference settings", "reference settings" in o)
+    o = run(100, 0.5, time=600)
+    check("a longer run than studied: extrapolated", "extrapolated" in o)
+    o = run(100, 2.0e-6, crit=4e-6)
+    check("dt as a fraction of the critical estimate", "= 0.5 x the critical estimate" in o and "within 1 %" in o)
+    out = os.path.join(d, "e.txt")
+    o = run(1e4, 0.5, out=out)
+    check("--out writes the line as a LAMMPS print", open(out).read().strip() == f'print "{o.strip()}"')
+    o = run(1e4, 0.5, crit=0)
+    check("no critical estimate: says so", "no estimate" in o)
+check.finish()

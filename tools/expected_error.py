@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""The expected error of a wheel-tracking run's numerical settings, from the
+error-against-run-time study (docs/accuracy.md; tables in tools/accuracy/<scene>.json,
+written by tools/accuracy_study.py).  examples/common/wheel_tracking.in calls it at the
+end of every run:
+
+  expected_error.py --scene confined --mscale 1e4 --dt 1.8e-4 --critical 3.7e-4 [--time 600]
+
+--critical is the packing's guaranteed-stable time step at the run's density scaling
+(pair gran/vepd, compute pair gran/vepd [1]).  The settings match a studied run when the
+density scaling is the same and the time step, as a fraction of the critical estimate,
+is at most the studied one; between two studied scalings the larger one bounds the
+error.  Anything else is outside the studied range, and the tool says so."""
+
+import argparse
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def estimate(study, mscale, frac):
+    """(row, how) of the study that bounds these settings, or (None, reason)."""
+    runs = [r for r in study["runs"] if r.get("dt_fraction") is not None]
+    if not runs:
+        return None, "the study has no runs with a time step relative to the critical estimate"
+    scalings = sorted({r["mscale"] for r in runs})
+    above = [m for m in scalings if m >= mscale * (1 - 1e-6)]
+    if not above:
+        return None, f"density scaling {mscale:g} is above the largest studied ({scalings[-1]:g})"
+    m = above[0]
+    ok = [r for r in runs if abs(r["mscale"] - m) <= 1e-6 * m and r["dt_fraction"] >= frac * (1 - 1e-3)]
+    if not ok:
+        fmax = max(r["dt_fraction"] for r in runs if abs(r["mscale"] - m) <= 1e-6 * m)
+        return None, f"dt = {frac:.3g} x the critical estimate is above the studied {fmax:g} x at density scaling {m:g}"
+    row = min(ok, key=lambda r: r["dt_fraction"])
+    how = "studied" if abs(m - mscale) <= 1e-6 * m and abs(row["dt_fraction"] - frac) <= 1e-3 * frac else \
+        f"bounded by the studied run at density scaling {m:g}, dt = {row['dt_fraction']:g} x critical"
+    return row, how
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser()
+    p.add_argument("--scene", required=True, help="confined or unconfined")
+    p.add_argument("--mscale", type=float, required=True)
+    p.add_argument("--dt", type=float, required=True)
+    p.add_argument("--critical", type=float, required=True)
+    p.add_argument("--time", type=float, default=None, help="the run's loading time (s)")
+    p.add_argument("--study", default=None, help="default: tools/accuracy/<scene>.json")
+    p.add_argument("--out", default=None,
+                   help="also write the line to this file as a LAMMPS print command (the deck includes it, "
+                        "so that the line reaches the log)")
+    a = p.parse_args(argv)
+    line = report(a)
+    print(line)
+    if a.out:
+        with open(a.out, "w") as f:
+            f.write('print "' + line.replace('"', "'").replace("$", "") + '"\n')
+    return 0
+
+
+def report(a):
+    path = a.study or os.path.join(HERE, "accuracy", f"{a.scene}.json")
+    head = f"expected error (docs/accuracy.md): density scaling {a.mscale:g}, dt {a.dt:.4g} s"
+    if not (a.critical > 0):
+        return f"{head}: no critical estimate from pair gran/vepd (dt/check none?): no estimate"
+    frac = a.dt / a.critical
+    head += f" = {frac:.3g} x the critical estimate {a.critical:.4g} s"
+    if not os.path.exists(path):
+        return f"{head}: no study for scene {a.scene} ({path}): no estimate"
+    with open(path) as f:
+        study = json.load(f)
+    where = f"{study['scene']}, {study['sample']}, {study['time']:g} s of loading"
+    row, how = estimate(study, a.mscale, frac)
+    if row is None:
+        return f"{head}: outside the studied range ({how}; study: {where})"
+    if row is study["runs"][0]:
+        return (f"{head}: the study's reference settings ({where}); its error is that of the model, "
+                f"not of these numerics")
+    line = (f"{head}: rut depth within {100 * row['rut_max']:.2g} % of the reference run over the loading "
+            f"({100 * row['rut_max_late']:.2g} % after the first 10 %, {100 * row['rut_rms']:.2g} % RMS, "
+            f"{100 * row['rut_end']:+.2g} % at the end), intact bonds {row['intact']:+d} "
+            f"({how}; study: {where})")
+    if a.time is not None and a.time > 1.5 * study["time"]:
+        line += f"; this run loaded for {a.time:g} s, the study for {study['time']:g} s: extrapolated"
+    return line
+
+
+if __name__ == "__main__":
+    sys.exit(main())
