@@ -864,6 +864,32 @@ double FixWheelTrack::compute_vector(int n)
       return sums[S_WALLN];
     case PHASE:
       return full ? 2.0 : (started ? 1.0 : 0.0);
+    case CONFINED:
+      return confined ? 1.0 : 0.0;
+    default:
+      break;
+  }
+  // the fixed geometry: 0 until the first run's setup has placed it
+  if (!geometry_set) return 0.0;
+  switch (n) {
+    case PLATE_Y:
+      return plate_y;
+    case PLATE_XLO:
+      return plate_xlo;
+    case PLATE_XHI:
+      return plate_xhi;
+    case WALL_XLO:
+      return confined ? wall_xlo : 0.0;
+    case WALL_XHI:
+      return confined ? wall_xhi : 0.0;
+    case WHEEL_XLO:
+      return wheel_x - 0.5 * wheel_w;
+    case WHEEL_XHI:
+      return wheel_x + 0.5 * wheel_w;
+    case WHEEL_H:
+      return wheel_h;
+    default:
+      break;
   }
   return 0.0;
 }

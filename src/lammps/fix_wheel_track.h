@@ -51,6 +51,9 @@ class FixWheelTrack : public Fix {
     PLATE_N, WALLS_N, PHASE,
     TEST_TIME,                     // 21: laboratory test time N * 60 / passes_per_min (Fig. 7)
     OUTLINE_LEFT, OUTLINE_RIGHT,   // 22, 23: the sample's outline at the gauge height (absolute x)
+    // 24-32: the rig's fixed geometry (for viewers): plate top y and x range, wall x
+    // positions, wheel x range and height, 1 if confined (walls present)
+    PLATE_Y, PLATE_XLO, PLATE_XHI, WALL_XLO, WALL_XHI, WHEEL_XLO, WHEEL_XHI, WHEEL_H, CONFINED,
     NOUT
   };
 

@@ -249,6 +249,16 @@ def start(args, c):
     c.true(f"no force on the disks beside the wheel ({fx2:g} {fy2:g} {fx3:g} {fy3:g})",
            fx2 == fy2 == fx3 == fy3 == 0.0)
     r.cleanup()
+    # the geometry outputs 24-32: plate at the lowest disk bottom, 3 x the 80 mm sample,
+    # centred; walls at the sample's sides (confined only); the 50 mm wheel centred, 50 mm high
+    for mode, walls in (("unconfined", (0.0, 0.0)), ("confined", (-0.04, 0.04))):
+        r = lmptest.Run(args, "in.wheel_start", variables={"mode": mode}).require_ok()
+        g = [list(map(float, l.split()[1:])) for l in r.stdout.splitlines() if l.startswith("GEOMETRY ")]
+        c.true(f"{mode}: geometry printed", len(g) == 1)
+        want = [0.0, -0.12, 0.12, *walls, -0.025, 0.025, 0.05, 1.0 if mode == "confined" else 0.0]
+        c.true(f"{mode}: geometry outputs 24-32 {g[0] if g else None} = {want}",
+               len(g) == 1 and all(abs(a - b) <= 1e-15 for a, b in zip(g[0], want)))
+        r.cleanup()
 
 
 def inside(args, c):
