@@ -11,6 +11,7 @@ PACKAGES=(
   lammps liblammps-dev openmpi-bin libopenmpi-dev
   libeigen3-dev libgtest-dev libbenchmark-dev
   python3 python3-numpy python3-matplotlib
+  paraview python3-paraview xvfb xauth    # tests of tools/dump2vtk.py, render_paraview.py
 )
 
 SUDO=""

@@ -3,3 +3,23 @@ add_test(NAME tools.flow_number COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SO
 set_tests_properties(tools.flow_number PROPERTIES LABELS "tools")
 add_test(NAME tools.plot_contacts COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_contacts.py)
 set_tests_properties(tools.plot_contacts PROPERTIES LABELS "tools")
+
+# tools/dump2vtk.py and tools/render_paraview.py on a real run of our lmp, read back and
+# rendered by Debian's ParaView (pvpython; rendering under an Xvfb: Debian's ParaView
+# needs an X server).  Not found: the tests still run, and fail saying what is missing.
+if(ASPHALT_DEM_WITH_LAMMPS)
+  find_program(PVPYTHON_EXECUTABLE pvpython)
+  find_program(XVFB_EXECUTABLE Xvfb)
+  if(NOT PVPYTHON_EXECUTABLE)
+    set(PVPYTHON_EXECUTABLE pvpython)
+  endif()
+  if(NOT XVFB_EXECUTABLE)
+    set(XVFB_EXECUTABLE Xvfb)
+  endif()
+  foreach(case convert render)
+    add_test(NAME tools.dump2vtk.${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_dump2vtk.py ${case}
+                     --lmp $<TARGET_FILE:lmp> --pvpython ${PVPYTHON_EXECUTABLE} --xvfb ${XVFB_EXECUTABLE})
+    set_tests_properties(tools.dump2vtk.${case} PROPERTIES LABELS "tools" TIMEOUT 300)
+  endforeach()
+endif()

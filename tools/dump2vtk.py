@@ -1,0 +1,389 @@
+#!/usr/bin/python3
+"""Convert the dumps of a wheel-tracking run to VTK XML PolyData for ParaView.
+
+  dump2vtk.py PREFIX [--out DIR] [--binary] [--every K] [--dt DT] [--rig-thickness M]
+                     [--atoms FILE] [--bonds FILE | --no-bonds] [--rig FILE | --no-rig]
+
+Reads PREFIX.atoms.dump (dump custom: id type radius x y [z] [vx vy [vz]] and any other
+columns), PREFIX.bonds.dump (dump local of compute vepd/local, optional) and PREFIX.rig.dat
+(the deck's fix print of the rig, optional), as written by examples/common/wheel_tracking.in
+with -var dump N.  Writes into DIR (default PREFIX_vtk/), per frame:
+  particles_<step>.vtp  one point (and vertex) per disk; point arrays id, type, radius,
+                        velocity, displacement (from the first frame, matched by id),
+                        bonds_intact, bonds_broken, damage_ve, damage_ep, ...
+  bonds_<step>.vtp      the same points; one line per contact (two point ids) with cell
+                        arrays id_i, id_j, category, bonded, normal_force, shear_force,
+                        damage_ve, damage_ep (, plastic_normal, plastic_shear)
+  rig_<step>.vtp        the plate, the lateral walls (confined) and the wheel as
+                        rectangles, cell arrays surface and force
+and the time series particles.pvd, bonds.pvd, rig.pvd (open these in ParaView).
+Arrays are text by default (every double as Python's repr: exact), base64-encoded binary
+with --binary (exact too; larger for these dumps, faster to parse).
+Units (units si): m, m/s, s; forces per unit thickness (N/m).  docs/viewers.md."""
+
+import argparse
+import base64
+import os
+import sys
+
+import numpy as np
+
+# dump column -> array name (the deck's names, and the raw compute columns of older dumps)
+ATOM_NAMES = {
+    "v_bonds_intact": "bonds_intact", "v_bonds_broken": "bonds_broken",
+    "v_damage_ve": "damage_ve", "v_damage_ep": "damage_ep",
+    "c_va[1]": "bonds_intact", "c_va[2]": "bonds_broken", "c_va[3]": "damage_ve", "c_va[4]": "damage_ep",
+}
+INT_ARRAYS = {"id", "type", "bonds_intact", "bonds_broken", "id_i", "id_j", "category", "bonded", "surface"}
+# compute vepd/local columns, in order
+BOND_NAMES = ["id_i", "id_j", "category", "bonded", "normal_force", "shear_force",
+              "damage_ve", "damage_ep", "plastic_normal", "plastic_shear"]
+RIG_COLUMNS = ["step", "time", "wheel_y", "wheel_xlo", "wheel_xhi", "wheel_height", "plate_y",
+               "plate_xlo", "plate_xhi", "wall_left_x", "wall_right_x", "confined", "wheel_force",
+               "wall_left", "wall_right", "plate"]
+SURFACES = ("plate", "wall_left", "wall_right", "wheel")
+
+
+class InputError(Exception):
+    pass
+
+
+# ---- reading -------------------------------------------------------------------------
+
+class DumpReader:
+    """Frames of a LAMMPS text dump (custom or local), one at a time:
+    (step, time or None, column names, rows as a float array)."""
+
+    def __init__(self, path):
+        if not os.path.isfile(path):
+            raise InputError(f"{path}: no such file (run the deck with -var dump N)")
+        self.path, self.f, self.line_no = path, open(path), 0
+        self.pending = None
+
+    def _line(self):
+        if self.pending is not None:
+            line, self.pending = self.pending, None
+            return line
+        line = self.f.readline()
+        if line:
+            self.line_no += 1
+        return line
+
+    def _fail(self, what):
+        raise InputError(f"{self.path} line {self.line_no}: {what}")
+
+    def _item(self, name):
+        line = self._line()
+        if not line.startswith("ITEM: " + name):
+            self._fail(f"expected 'ITEM: {name}', found {line.strip()[:60]!r}"
+                       + (" (end of file)" if not line else ""))
+        return line
+
+    def _number(self, conv):
+        line = self._line()
+        try:
+            return conv(line.split()[0])
+        except (ValueError, IndexError):
+            self._fail(f"expected a number, found {line.strip()[:60]!r}")
+
+    def __iter__(self):
+        return self
+
+    def __next__(self):
+        line = self._line()
+        while line and not line.strip():
+            line = self._line()
+        if not line:
+            raise StopIteration
+        time = None
+        if line.startswith("ITEM: TIME") and not line.startswith("ITEM: TIMESTEP"):
+            time = self._number(float)
+            line = self._line()
+        self.pending = line
+        self._item("TIMESTEP")
+        step = self._number(int)
+        self._item("NUMBER OF")
+        n = self._number(int)
+        self._item("BOX BOUNDS")
+        for _ in range(3):
+            self._line()
+        head = self._item("")
+        cols = head.split()[2:]
+        if not cols:
+            self._fail("no column names")
+        first = self.line_no + 1
+        text = [self._line() for _ in range(n)]
+        if n and not text[-1]:
+            raise InputError(f"{self.path}: the frame of step {step} (from line {first}) is cut short: "
+                             f"{n} rows announced, the file ends first")
+        try:
+            rows = np.array(" ".join(text).split(), dtype=float)
+        except ValueError:
+            raise InputError(f"{self.path}: the frame of step {step} (lines {first}-{first + n - 1}) "
+                             "has a value that is not a number") from None
+        if rows.size != n * len(cols):
+            raise InputError(f"{self.path}: the frame of step {step} (lines {first}-{first + n - 1}) "
+                             f"has {rows.size} values, not {n} rows of {len(cols)} columns")
+        return step, time, cols, rows.reshape(n, len(cols))
+
+
+def read_rig(path):
+    """The rows of PREFIX.rig.dat by step."""
+    if not os.path.isfile(path):
+        raise InputError(f"{path}: no such file")
+    with open(path) as f:
+        lines = f.read().splitlines()
+    if not lines or not lines[0].startswith("#"):
+        raise InputError(f"{path} line 1: expected the column names ('# step time wheel_y ...')")
+    head = lines[0].lstrip("#").split()
+    missing = [c for c in RIG_COLUMNS if c not in head]
+    if missing:
+        raise InputError(f"{path} line 1: missing columns {' '.join(missing)}")
+    rows = {}
+    for k, line in enumerate(lines[1:], start=2):
+        if not line.strip() or line.startswith("#"):
+            continue
+        try:
+            vals = [float(x) for x in line.split()]
+        except ValueError:
+            raise InputError(f"{path} line {k}: a value is not a number") from None
+        if len(vals) != len(head):
+            raise InputError(f"{path} line {k}: {len(vals)} values for {len(head)} columns")
+        rows[int(vals[0])] = dict(zip(head, vals))
+    return rows
+
+
+def particle_arrays(cols, rows, path, step):
+    """Points and named point arrays of one atoms frame."""
+    where = {c: k for k, c in enumerate(cols)}
+    for c in ("id", "type", "radius", "x", "y"):
+        if c not in where:
+            raise InputError(f"{path}: step {step}: no column '{c}' (columns: {' '.join(cols)})")
+    col = lambda c: rows[:, where[c]] if c in where else np.zeros(len(rows))  # noqa: E731
+    points = np.column_stack([col("x"), col("y"), col("z")])
+    arrays = {"id": col("id"), "type": col("type"), "radius": col("radius")}
+    if "vx" in where and "vy" in where:
+        arrays["velocity"] = np.column_stack([col("vx"), col("vy"), col("vz")])
+    done = {"id", "type", "radius", "x", "y", "z", "vx", "vy", "vz"}
+    for c in cols:
+        if c not in done:
+            name = ATOM_NAMES.get(c, c.replace("[", "_").replace("]", ""))
+            arrays[name] = col(c)
+    ids = arrays["id"].astype(np.int64)
+    if len(np.unique(ids)) != len(ids):
+        raise InputError(f"{path}: step {step}: an atom id appears twice")
+    return points, arrays
+
+
+# ---- writing -------------------------------------------------------------------------
+
+def data_array(name, values, ascii_, ncomp=1):
+    a = np.asarray(values)
+    if name in INT_ARRAYS or a.dtype.kind in "iu":
+        a, vtype = np.ascontiguousarray(a, dtype="<i8"), "Int64"
+    else:
+        a, vtype = np.ascontiguousarray(a, dtype="<f8"), "Float64"
+    attrs = f'type="{vtype}" Name="{name}" NumberOfComponents="{ncomp}"'
+    if ascii_:
+        text = " ".join(repr(v) for v in a.ravel().tolist())
+        return f'<DataArray {attrs} format="ascii">{text}</DataArray>'
+    raw = a.tobytes()
+    text = base64.b64encode(np.uint64(len(raw)).astype("<u8").tobytes() + raw).decode()
+    return f'<DataArray {attrs} format="binary">{text}</DataArray>'
+
+
+def block(tag, arrays, ascii_):
+    out = [f"<{tag}>"]
+    for name, a in arrays.items():
+        a = np.asarray(a)
+        out.append(data_array(name, a, ascii_, a.shape[1] if a.ndim == 2 else 1))
+    out.append(f"</{tag}>")
+    return "\n".join(out)
+
+
+def cells(tag, conn, offsets, ascii_):
+    return block(tag, {"connectivity": np.asarray(conn, dtype=np.int64),
+                       "offsets": np.asarray(offsets, dtype=np.int64)}, ascii_)
+
+
+def write_polydata(path, points, ascii_, point_data=None, cell_data=None, field_data=None,
+                   verts=None, lines=None, polys=None):
+    """One VTK XML PolyData file; verts/lines/polys are (connectivity, offsets)."""
+    counts = {k: (0 if v is None else len(v[1])) for k, v in (("Verts", verts), ("Lines", lines), ("Polys", polys))}
+    parts = ['<?xml version="1.0"?>',
+             '<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian" header_type="UInt64">',
+             "<PolyData>"]
+    if field_data:
+        parts.append(block("FieldData", field_data, ascii_).replace("<DataArray ", '<DataArray NumberOfTuples="1" '))
+    parts.append(f'<Piece NumberOfPoints="{len(points)}" NumberOfVerts="{counts["Verts"]}" '
+                 f'NumberOfLines="{counts["Lines"]}" NumberOfStrips="0" NumberOfPolys="{counts["Polys"]}">')
+    parts.append(block("Points", {"Points": np.asarray(points, dtype=float).reshape(-1, 3)}, ascii_))
+    parts.append(block("PointData", point_data or {}, ascii_))
+    parts.append(block("CellData", cell_data or {}, ascii_))
+    for tag, c in (("Verts", verts), ("Lines", lines), ("Polys", polys)):
+        if c is not None:
+            parts.append(cells(tag, c[0], c[1], ascii_))
+    parts += ["</Piece>", "</PolyData>", "</VTKFile>", ""]
+    with open(path, "w") as f:
+        f.write("\n".join(parts))
+
+
+def write_pvd(path, entries):
+    with open(path, "w") as f:
+        f.write('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1" byte_order="LittleEndian">\n'
+                "<Collection>\n")
+        for t, name in entries:
+            f.write(f'<DataSet timestep="{t!r}" part="0" file="{name}"/>\n')
+        f.write("</Collection>\n</VTKFile>\n")
+
+
+def rig_geometry(row, top, thick):
+    """Rectangles (x0, x1, y0, y1) of the plate, the walls (confined) and the wheel, with
+    their surface number and the fix's force (N/m)."""
+    py = row["plate_y"]
+    rects = [((row["plate_xlo"], row["plate_xhi"], py - thick, py), 0, row["plate"])]
+    if row["confined"] == 1:
+        rects.append(((row["wall_left_x"] - thick, row["wall_left_x"], py - thick, top), 1, row["wall_left"]))
+        rects.append(((row["wall_right_x"], row["wall_right_x"] + thick, py - thick, top), 2, row["wall_right"]))
+    wy = row["wheel_y"]
+    rects.append(((row["wheel_xlo"], row["wheel_xhi"], wy, wy + row["wheel_height"]), 3, row["wheel_force"]))
+    pts = [(x, y, 0.0) for (x0, x1, y0, y1), _, _ in rects for x, y in ((x0, y0), (x1, y0), (x1, y1), (x0, y1))]
+    return (np.array(pts), np.arange(len(pts)), 4 * np.arange(1, len(rects) + 1),
+            np.array([s for _, s, _ in rects]), np.array([f for _, _, f in rects]))
+
+
+# ---- conversion ----------------------------------------------------------------------
+
+class BondFrames:
+    """The frames of the bonds dump, taken in step order as the atoms frames ask for them."""
+
+    def __init__(self, path):
+        self.path, self.frames, self.frame = path, DumpReader(path), None
+
+    def at(self, step):
+        while self.frame is None or self.frame[0] < step:
+            self.frame = next(self.frames, None)
+            if self.frame is None:
+                raise InputError(f"{self.path}: no frame at step {step} (the atoms dump has one)")
+        if self.frame[0] != step:
+            raise InputError(f"{self.path}: no frame at step {step} (next: step {self.frame[0]})")
+        cols, rows = self.frame[2], self.frame[3]
+        if len(cols) < 6:
+            raise InputError(f"{self.path}: step {step}: {len(cols)} columns, expected those of compute "
+                             "vepd/local (id_i id_j category bonded normal_force shear_force ...)")
+        return rows
+
+
+def bond_lines(rows, ids, where, step):
+    """Point-index pairs of the contacts (rows of the bonds dump) and their cell arrays."""
+    index = {i: j for j, i in enumerate(ids.tolist())}
+    pair_ids = rows[:, :2].astype(np.int64).ravel().tolist()
+    unknown = [i for i in pair_ids if i not in index]
+    if unknown:
+        raise InputError(f"{where}: step {step}: atom id {unknown[0]} is not in the atoms dump")
+    conn = np.array([index[i] for i in pair_ids], dtype=np.int64)
+    cell = {BOND_NAMES[c] if c < len(BOND_NAMES) else f"column_{c + 1}": rows[:, c] for c in range(rows.shape[1])}
+    return conn, cell
+
+
+def frame_time(time, step, rig, a):
+    """The frame's time: the dump's ITEM: TIME, else the rig file's, else --dt x step, else the step."""
+    if time is not None:
+        return time, None
+    if rig and step in rig:
+        return rig[step]["time"], None
+    if a.dt:
+        return step * a.dt, None
+    return float(step), "no time in the dump or rig file: the .pvd times are step numbers (--dt)"
+
+
+def convert(a):
+    atoms = DumpReader(a.atoms)
+    bonds = BondFrames(a.bonds) if a.bonds else None
+    rig = read_rig(a.rig) if a.rig else None
+    top = max(r["wheel_y"] + r["wheel_height"] for r in rig.values()) if rig else None
+    os.makedirs(a.out, exist_ok=True)
+    series = {"particles": [], "bonds": [], "rig": []}
+    ref, note = None, None
+
+    def write(kind, step, time, points, **data):
+        name = f"{kind}_{step:010d}.vtp"
+        write_polydata(os.path.join(a.out, name), points, a.ascii, **data)
+        series[kind].append((time, name))
+
+    for k, (step, time, cols, rows) in enumerate(atoms):
+        points, arrays = particle_arrays(cols, rows, a.atoms, step)
+        ids = arrays["id"].astype(np.int64)
+        if ref is None:
+            ref = dict(zip(ids.tolist(), points))
+        if k % a.every:
+            continue
+        time, note = frame_time(time, step, rig, a)
+        arrays["displacement"] = np.array([p - ref[i] if i in ref else (np.nan,) * 3
+                                           for i, p in zip(ids.tolist(), points)])
+        field = {"TimeValue": [time], "step": np.array([step], dtype=np.int64)}
+        n = len(points)
+        write("particles", step, time, points, point_data=arrays, field_data=field,
+              verts=(np.arange(n), np.arange(1, n + 1)))
+        if bonds:
+            conn, cell = bond_lines(bonds.at(step), ids, a.bonds, step)
+            write("bonds", step, time, points, point_data={"id": ids}, cell_data=cell, field_data=field,
+                  lines=(conn, 2 * np.arange(1, len(conn) // 2 + 1)))
+        if rig:
+            if step not in rig:
+                raise InputError(f"{a.rig}: no row for step {step} (the atoms dump has a frame there)")
+            row = rig[step]
+            pts, conn, offs, surf, force = rig_geometry(row, top, a.rig_thickness)
+            extra = {k: [row[k]] for k in ("rut_full", "rut_contact") if k in row}
+            write("rig", step, time, pts, cell_data={"surface": surf, "force": force},
+                  field_data=dict(field, **extra), polys=(conn, offs))
+    if not series["particles"]:
+        raise InputError(f"{a.atoms}: no frames")
+    for kind, entries in series.items():
+        if entries:
+            write_pvd(os.path.join(a.out, kind + ".pvd"), entries)
+    return series, note
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("prefix", help="the run's prefix (-var prefix): reads PREFIX.atoms.dump, ...")
+    p.add_argument("--atoms", help="atoms dump (default PREFIX.atoms.dump)")
+    p.add_argument("--bonds", help="bonds dump (default PREFIX.bonds.dump if it exists)")
+    p.add_argument("--rig", help="rig file (default PREFIX.rig.dat if it exists)")
+    p.add_argument("--no-bonds", action="store_true", help="do not convert the bonds")
+    p.add_argument("--no-rig", action="store_true", help="do not draw the rig")
+    p.add_argument("--out", help="output folder (default PREFIX_vtk)")
+    p.add_argument("--binary", action="store_true", help="base64-encoded binary arrays instead of text")
+    p.add_argument("--every", type=int, default=1, help="convert every K-th frame (default 1)")
+    p.add_argument("--dt", type=float, help="time step, if neither the dump nor the rig file has the time")
+    p.add_argument("--rig-thickness", type=float, default=0.002,
+                   help="drawn thickness of the plate and the walls (m, default 0.002)")
+    a = p.parse_args(argv)
+    if a.every < 1:
+        p.error("--every must be >= 1")
+    a.atoms = a.atoms or a.prefix + ".atoms.dump"
+    if a.no_bonds:
+        a.bonds = None
+    elif a.bonds is None and os.path.isfile(a.prefix + ".bonds.dump"):
+        a.bonds = a.prefix + ".bonds.dump"
+    if a.no_rig:
+        a.rig = None
+    elif a.rig is None and os.path.isfile(a.prefix + ".rig.dat"):
+        a.rig = a.prefix + ".rig.dat"
+    a.ascii = not a.binary
+    a.out = a.out or a.prefix + "_vtk"
+    try:
+        series, note = convert(a)
+    except InputError as e:
+        sys.exit(f"dump2vtk.py: {e}")
+    n = len(series["particles"])
+    print(f"dump2vtk.py: {n} frames -> {a.out}/ "
+          + ", ".join(f"{k}.pvd" for k, v in series.items() if v)
+          + ("" if a.bonds else " (no bonds dump)") + ("" if a.rig else " (no rig file)"))
+    if note:
+        print(f"dump2vtk.py: {note}")
+
+
+if __name__ == "__main__":
+    main()
