@@ -2,8 +2,8 @@
 disks at their true size coloured by one of their arrays, the contacts as lines, the
 rig (plate, walls, wheel) in grey, a colour bar with the quantity and its unit, and a
 title with the time and the rut depth.  Runs under pvpython; Debian's ParaView needs an
-X server, so without a display use xvfb-run (-noreset: ParaView connects more than once,
-and a server that resets between connections makes it abort, now and then):
+X server, so without a display use xvfb-run, with -noreset (a server that resets between
+connections makes ParaView abort now and then: docs/viewers.md, X connections):
 
   xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" pvpython tools/render_paraview.py DIR
       [--color damage_ve] [--frame -1] [--png DIR/<color>.png] [--title TEXT] [--no-bonds]

@@ -217,8 +217,8 @@ def x_server(xvfb):
     """An Xvfb on a free display that it picks itself (-displayfd); the environment to use it."""
     r, w = os.pipe()
     # -noreset: an X server resets when its last client disconnects, and a connection
-    # made during the reset fails; ParaView connects more than once, and then aborts
-    # with "bad X server connection" (measured: 11 of 320 connections failed without)
+    # made during the reset fails (measured: 11 of 320 without, 0 of 640 with); ParaView
+    # then aborts with "bad X server connection", in about one render in four here
     x = subprocess.Popen([xvfb, "-displayfd", str(w), "-nolisten", "tcp", "-noreset", "-screen", "0", "1280x1024x24"],
                          pass_fds=(w,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     os.close(w)
