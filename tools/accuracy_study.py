@@ -59,11 +59,11 @@ def run(lmp, examples, scene, sample, t_load, mscale, dt, prefix, reuse, rows=40
     """Wall time and rut.dat of one run.  reuse: a complete PREFIX.rut.dat of an earlier
     study is taken as it is, with its last CPU time as the wall time."""
     path = prefix + ".rut.dat"
+    every = max(1, int(round(t_load / dt / rows)))
     if reuse and os.path.exists(path):
         d = load(path)
-        if len(d["t"]) and d["t"][-1] >= t_load - 2 * dt:
+        if len(d["t"]) and d["t"][-1] >= t_load - (every + 2) * dt:    # the last row of a full run
             return float(d["cpu"][-1]), d
-    every = max(1, int(round(t_load / dt / rows)))
     t0 = time.time()
     subprocess.run(deck_cmd(lmp, scene, sample, t_load, mscale, dt, prefix, every),
                    cwd=os.path.join(examples, scene), check=True)

@@ -14,6 +14,10 @@ class LAMMPS;
 
 namespace asphalt_dem {
 
+// fix damping/cundall's second name: a LAMMPS with a damping/cundall of its own keeps
+// it when it loads the plugin, and ours is reached under this name (plugin.cpp)
+constexpr const char *DAMPING_ALIAS = "damping/cundall/asphalt";
+
 // Every style of the project, once, in LAMMPS's plugin description format.
 const std::vector<lammpsplugin_t> &styles();
 

@@ -8,6 +8,8 @@
 #define ASPHALT_LMP_COMPAT_H
 
 #include "comm.h"
+#include "lammps.h"
+#include "modify.h"
 #include "neighbor.h"
 #include "pair.h"
 
@@ -42,6 +44,13 @@ inline void reverse_comm_pair(LAMMPS_NS::Comm *comm, LAMMPS_NS::Pair *pair)
 #else
   comm->reverse_comm(pair);
 #endif
+}
+
+// Whether the running LAMMPS already has a fix style of this name (the plugin does not
+// override it).  Modify::fix_map: a public map in every version we know of.
+inline bool host_has_fix_style(LAMMPS_NS::LAMMPS *lmp, const char *name)
+{
+  return lmp->modify->fix_map->count(name) > 0;
 }
 
 }    // namespace asphalt_dem

@@ -56,6 +56,15 @@ add_test(NAME plugin.damping_constant_force
                  --lmp "$<TARGET_FILE:plugin_host> $<TARGET_FILE:asphaltdemplugin>"
                  --mpiexec ${MPIEXEC_EXECUTABLE})
 set_tests_properties(plugin.damping_constant_force PROPERTIES LABELS "deck;plugin")
+# a host LAMMPS with its own fix damping/cundall (as LAMMPS 2023+): kept; ours by its second name
+add_test(NAME plugin.damping_host_builtin_kept
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_damping.py host_damping_kept
+                 --lmp "$<TARGET_FILE:plugin_host> $<TARGET_FILE:asphaltdemplugin>"
+                 --mpiexec ${MPIEXEC_EXECUTABLE})
+set_tests_properties(plugin.damping_host_builtin_kept PROPERTIES LABELS "deck;plugin")
+# our lmp knows the second name too
+add_test(NAME damping.alias COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_damping.py alias ${CHECK_ARGS})
+set_tests_properties(damping.alias PROPERTIES LABELS "deck")
 
 # our lmp runs a deck of stock styles exactly like Debian's lmp
 deck_check(lmp.parity_with_debian_lmp check_parity.py granular)

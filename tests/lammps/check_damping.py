@@ -1,6 +1,7 @@
 """Deck tests of fix damping/cundall (seed Eqs. 1-2) against closed forms."""
 
 import math
+import os
 import sys
 
 import lmptest
@@ -16,9 +17,10 @@ def v_exact(t, m, f, gamma):
     return (1.0 - gamma) * f * t / m + gamma * f * DT / (2.0 * m)
 
 
-def constant_force(args, c):
+def constant_force(args, c, style="damping/cundall"):
     gamma = 0.05
-    r = lmptest.Run(args, "in.damping_force", variables={"gamma": gamma, "tscale": 0.5}).require_ok()
+    r = lmptest.Run(args, "in.damping_force", variables={"gamma": gamma, "tscale": 0.5,
+                                                          "dampstyle": style}).require_ok()
     d = r.table("force.dat")
     c.true("force.dat has rows", len(d["t"]) == 11)
     for t, m, v1x, v1y, v2x, v3x in zip(d["t"], d["m"], d["v1x"], d["v1y"], d["v2x"], d["v3x"]):
@@ -110,7 +112,23 @@ def mpi(args, c):
     par.cleanup()
 
 
-CASES = {"constant_force": constant_force, "atom_variable_scale": atom_variable_scale,
+def host_damping_kept(args, c):
+    """The plugin in a LAMMPS that has its own fix damping/cundall (plugin_host with
+    ASPHALT_HOST_DAMPING=1): the host's is kept -- the plain name reaches it --, and
+    ours works as damping/cundall/asphalt."""
+    os.environ["ASPHALT_HOST_DAMPING"] = "1"
+    r = lmptest.Run(args, "in.damping_force", variables={"gamma": 0.05, "tscale": 0.5})
+    out = r.stdout + r.stderr
+    c.true("the plugin says it keeps the host's fix",
+           "this LAMMPS has its own fix damping/cundall; it is kept, and asphalt-dem's is fix "
+           "damping/cundall/asphalt" in out)
+    c.true("the plain name is the host's", r.returncode != 0 and "HOST_DAMPING_CALLED" in out)
+    r.cleanup()
+    constant_force(args, c, "damping/cundall/asphalt")
+
+
+CASES = {"alias": lambda a, c: constant_force(a, c, "damping/cundall/asphalt"),
+         "host_damping_kept": host_damping_kept, "constant_force": constant_force, "atom_variable_scale": atom_variable_scale,
          "spring": spring, "mpi": mpi}
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@
    PLUGIN package; this checks that our plugin build works through that interface.
      plugin_host /path/to/asphaltdemplugin.so -in in.deck [lmp options]              */
 
+#include "error.h"
 #include "force.h"
 #include "input.h"
 #include "lammps.h"
@@ -14,11 +15,20 @@
 #include <mpi.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 using namespace LAMMPS_NS;
 
 static int nregistered = 0;
+
+// ASPHALT_HOST_DAMPING=1: the host pretends to have a fix damping/cundall of its own (as
+// LAMMPS 2023+ does); using it stops with HOST_DAMPING_CALLED
+static Fix *host_damping(LAMMPS *lmp, int, char **)
+{
+  lmp->error->all(FLERR, "HOST_DAMPING_CALLED: the host's own fix damping/cundall");
+  return nullptr;
+}
 
 static void host_register(lammpsplugin_t *p, void *ptr)
 {
@@ -58,6 +68,8 @@ int main(int argc, char **argv)
   }
   argv[1] = argv[0];    // LAMMPS sees the remaining options
   auto lmp = new LAMMPS(argc - 1, argv + 1, MPI_COMM_WORLD);
+  const char *pretend = getenv("ASPHALT_HOST_DAMPING");
+  if (pretend && strcmp(pretend, "1") == 0) (*lmp->modify->fix_map)["damping/cundall"] = &host_damping;
   (*init)(lmp, dso, (void *) &host_register);
   if (nregistered == 0) {
     fprintf(stderr, "plugin_host: the plugin registered no style\n");
