@@ -5,6 +5,7 @@ push back in the confined test, nothing fails to converge) and that 2 ranks give
 same rut-depth history."""
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -68,6 +69,31 @@ def resume(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
+def dtfrac(args, c):
+    """-var dtfrac 0.5: the time step is half the packing's critical estimate at this
+    density scaling (a run of 0 steps measures it), and the run equals one given that
+    time step directly."""
+    work = tempfile.mkdtemp(prefix="asphalt-scene-dtfrac-")
+    sample = make_sample(args, work)
+    a = run_deck(args, "confined", work, 1, sample, "frac", time="0.004",
+                 extra=("-var", "every", "20", "-var", "dtfrac", "0.5", "-var", "mscale", "100"))
+    with open(os.path.join(work, "frac.log")) as f:
+        log = f.read()
+    m = re.search(r"^time step: 0.5 x the critical estimate (\S+) s = (\S+) s", log, re.M)
+    c.true("the deck prints the time step it chose", m is not None)
+    crit = re.search(r"the packing is stable below (\S+)", log)
+    if m and crit:
+        c.close("dt = 0.5 x the critical estimate the pair printed", float(m.group(2)), 0.5 * float(crit.group(1)),
+                rtol=1e-5)
+        b = run_deck(args, "confined", work, 1, sample, "given", time="0.004",
+                     extra=("-var", "every", "20", "-var", "dt", m.group(2), "-var", "mscale", "100"))
+        diff = [k for k in a if k != "cpu" and a[k] != b[k]]
+        same = not diff
+        c.true(f"the same run as with that time step given (differ: {diff})", same and len(a["t"]) == len(b["t"]) > 5)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
 def scene(args, c, name):
     work = tempfile.mkdtemp(prefix=f"asphalt-scene-{name}-")
     sample = make_sample(args, work)
@@ -106,6 +132,8 @@ if __name__ == "__main__":
     c = lmptest.Checker(f"scene.{args.case}")
     if args.case == "resume":
         resume(args, c)
+    elif args.case == "dtfrac":
+        dtfrac(args, c)
     else:
         scene(args, c, args.case)
     c.finish()
