@@ -95,6 +95,31 @@ def parse_ladder(text):
     return out
 
 
+def plot(table, scene, t_load, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(9.0, 4.4))
+    marks = (("rut_max", "o", "C0", "largest, over the whole loading"),
+             ("rut_max_late", "^", "C2", "largest after the first 10 % (load taken up)"),
+             ("rut_rms", "s", "C1", "RMS"))
+    for k, row in enumerate(table[1:]):
+        for key, mk, col, lab in marks:
+            ax.loglog(row["wall"], max(row[key], 1e-5), mk, color=col, label=lab if k == 0 else None)
+        ax.annotate(f"x{row['mscale']:g}, {row['dt_fraction'] or 0:g}c", (row["wall"], max(row["rut_max"], 1e-5)),
+                    fontsize=7, xytext=(3, 3), textcoords="offset points")
+    ax.axvline(table[0]["wall"], color="grey", lw=0.8, ls="--", label="the reference run's wall time")
+    ax.axhline(0.01, color="grey", lw=0.6, ls=":", label="1 %")
+    ax.set_xlabel("wall time (s, one core)")
+    ax.set_ylabel("rut-depth error (relative to the final rut depth)")
+    ax.set_title(f"{scene}: error against run time ({t_load:g} s of loading)\n"
+                 f"labels: density scaling, dt as a fraction of the critical estimate", fontsize=9)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+
+
 def main(argv=None):
     p = argparse.ArgumentParser()
     p.add_argument("--sample", required=True)
@@ -109,7 +134,13 @@ def main(argv=None):
                    help="the examples folder to run (a copy keeps a long study safe from edits: "
                         "LAMMPS reads a deck as it goes)")
     p.add_argument("--reuse", action="store_true", help="keep complete runs of an earlier study with the same --out")
+    p.add_argument("--replot", default=None, help="only redraw the PNG of a study's JSON file (to --out.png)")
     a = p.parse_args(argv)
+    if a.replot:
+        with open(a.replot) as f:
+            st = json.load(f)
+        plot(st["runs"], st["scene"], st["time"], a.out + ".png")
+        return
     work = os.path.dirname(os.path.abspath(a.out)) or "."
     ladder = []
     for ms, dt in parse_ladder(a.ladder):
@@ -143,24 +174,7 @@ def main(argv=None):
     with open(a.out + ".json", "w") as f:
         json.dump({"scene": a.scene, "sample": os.path.basename(a.sample), "time": a.time,
                    "final_rut_reference": float(ref["rut_contact"][-1]), "runs": table}, f, indent=1)
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6, 4.2))
-    for row in table[1:]:
-        for key, mk, lab in (("rut_max", "o", "largest"), ("rut_rms", "s", "RMS")):
-            ax.loglog(row["wall"], max(row[key], 1e-5), mk, color="C0" if key == "rut_max" else "C1",
-                      label=lab if row is table[1] else None)
-        ax.annotate(f"x{row['mscale']:g}, dt {row['dt']:.2g}", (row["wall"], max(row["rut_max"], 1e-5)), fontsize=7)
-    ax.axvline(table[0]["wall"], color="grey", lw=0.8, ls="--")
-    ax.text(table[0]["wall"], ax.get_ylim()[0], " reference", rotation=90, va="bottom", fontsize=7, color="grey")
-    ax.set_xlabel("wall time (s, one core)")
-    ax.set_ylabel("rut-depth error (relative to the final rut depth)")
-    ax.set_title(f"{a.scene}: error against run time ({a.time:g} s of loading)")
-    ax.legend(fontsize=8)
-    ax.grid(True, which="both", alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(a.out + ".png", dpi=110)
+    plot(table, a.scene, a.time, a.out + ".png")
     print(f"table: {a.out}.md, {a.out}.json, plot: {a.out}.png", file=sys.stderr)
 
 

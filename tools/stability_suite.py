@@ -104,6 +104,7 @@ def run_case(lmp, sample, steps, name, work):
     if "dtfactor" in var:
         # ask the pair style for the packing's bounds first (a run of 0 steps)
         probe = subprocess.run([*lmp.split(), "-in", "in.confined", "-var", "sample", sample, "-var", "params", pfile,
+                                "-var", "mscale", "1", "-var", "dt", "1e-6",
                                 "-var", "time", "0", "-var", "prefix", os.path.join(work, name + "_probe"),
                                 "-log", "none", "-nocite"], cwd=os.path.join(ROOT, "examples", "confined"),
                                capture_output=True, text=True, timeout=300)
@@ -112,7 +113,8 @@ def run_case(lmp, sample, steps, name, work):
     steps = var.get("steps", steps)
     t = steps * dt
     cmd = [*lmp.split(), "-in", "in.confined", "-var", "sample", sample, "-var", "params", pfile,
-           "-var", "time", repr(t), "-var", "dt", repr(dt), "-var", "every", str(max(1, steps // 20)),
+           "-var", "time", repr(t), "-var", "dt", repr(dt), "-var", "mscale", "1",
+           "-var", "every", str(max(1, steps // 20)),
            "-var", "prefix", os.path.join(work, name), "-log", "none", "-nocite"]
     if "load" in var:
         cmd += ["-var", "load", str(var["load"])]

@@ -27,8 +27,15 @@ def table(path):
     return {k: [r[i] for r in rows] for i, k in enumerate(head)}
 
 
-def run_deck(args, scene, work, np, sample, prefix, time="0.02", extra=()):
+def run_deck(args, scene, work, np, sample, prefix, time="0.02", extra=(), defaults=False):
+    """The scene's deck; real masses and dt = 1e-6 s unless extra sets mscale, dt, or
+    defaults asks for the deck's own: the tests here count steps (rows every 1000,
+    restarts every 5000)."""
     deck_dir = os.path.join(ROOT, "examples", scene)
+    given = extra[0::2]
+    if not defaults:
+        extra = tuple(extra) + (() if "mscale" in given else ("-var", "mscale", "1")) + \
+            (() if "dt" in given or "dtfrac" in given else ("-var", "dt", "1e-6"))
     cmd = [] if np == 1 else lmptest.mpi_prefix(args.mpiexec, np)
     cmd += [*lmptest.shlex.split(args.lmp), "-in", f"in.{scene}", "-var", "sample", sample,
             "-var", "time", time, "-var", "prefix", os.path.join(work, prefix),
@@ -76,7 +83,7 @@ def dtfrac(args, c):
     work = tempfile.mkdtemp(prefix="asphalt-scene-dtfrac-")
     sample = make_sample(args, work)
     a = run_deck(args, "confined", work, 1, sample, "frac", time="0.004",
-                 extra=("-var", "every", "20", "-var", "dtfrac", "0.5", "-var", "mscale", "100"))
+                 extra=("-var", "every", "20", "-var", "dt", "0", "-var", "dtfrac", "0.5", "-var", "mscale", "100"))
     with open(os.path.join(work, "frac.log")) as f:
         log = f.read()
     m = re.search(r"^time step: 0.5 x the critical estimate (\S+) s = (\S+) s", log, re.M)
@@ -90,6 +97,25 @@ def dtfrac(args, c):
         diff = [k for k in a if k != "cpu" and a[k] != b[k]]
         same = not diff
         c.true(f"the same run as with that time step given (differ: {diff})", same and len(a["t"]) == len(b["t"]) > 5)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def defaults(args, c):
+    """The decks' defaults (docs/accuracy.md: density scaling 1000, dt = 0.5 x the critical
+    estimate): 0.5 s of loading carry the load, the rut grows, and the end-of-run line
+    gives the study's error for these settings."""
+    work = tempfile.mkdtemp(prefix="asphalt-scene-defaults-")
+    sample = make_sample(args, work)
+    d = run_deck(args, "confined", work, 1, sample, "def", time="0.5", extra=("-var", "every", "500"), defaults=True)
+    with open(os.path.join(work, "def.log")) as f:
+        log = f.read()
+    c.true("density scaling 1000 and half the critical estimate",
+           "time step: 0.5 x the critical estimate" in log and "density scaling 1000" in log)
+    c.close("the wheel carries the 700 N/m load", d["wheel_force"][-1], 700.0, rtol=0.01)
+    c.true("the rut grows", d["rut_contact"][-1] > d["rut_contact"][len(d["t"]) // 2] > 0)
+    c.true("the expected error of the study is printed",
+           re.search(r"^expected error .*: rut depth within \S+ % of the reference run", log, re.M) is not None)
     if not args.keep:
         shutil.rmtree(work, ignore_errors=True)
 
@@ -134,6 +160,8 @@ if __name__ == "__main__":
         resume(args, c)
     elif args.case == "dtfrac":
         dtfrac(args, c)
+    elif args.case == "defaults":
+        defaults(args, c)
     else:
         scene(args, c, args.case)
     c.finish()

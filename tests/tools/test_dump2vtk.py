@@ -64,8 +64,9 @@ def simulate(args, work):
                     "--height", "0.025", "--seed", "1", "--out", sample, "--quiet", "--lmp", args.lmp],
                    check=True, capture_output=True)
     prefix = os.path.join(work, "run")
+    # real masses and dt = 1e-6 s: 3000 steps, a frame every 1000
     r = subprocess.run([args.lmp, "-in", "in.confined", "-var", "sample", sample, "-var", "time", "0.003",
-                        "-var", "dump", "1000", "-var", "every", "1000", "-var", "prefix", prefix,
+                        "-var", "mscale", "1", "-var", "dt", "1e-6", "-var", "dump", "1000", "-var", "every", "1000", "-var", "prefix", prefix,
                         "-log", prefix + ".log", "-screen", "none", "-nocite"],
                        cwd=os.path.join(ROOT, "examples", "confined"), capture_output=True, text=True)
     if r.returncode:
