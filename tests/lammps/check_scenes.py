@@ -120,6 +120,22 @@ def defaults(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
+def stop_rut(args, c):
+    """-var stop_rut D ends the run at the first output with a rut depth above D, and the
+    deck goes on to its end-of-run report."""
+    work = tempfile.mkdtemp(prefix="asphalt-scene-stop-")
+    sample = make_sample(args, work)
+    d = run_deck(args, "unconfined", work, 1, sample, "stop", time="0.05",
+                 extra=("-var", "stop_rut", "2e-5", "-var", "every", "500"))
+    with open(os.path.join(work, "stop.log")) as f:
+        log = f.read()
+    c.true(f"stopped before the end ({d['t'][-1]:g} s of 0.05 s)", d["t"][-1] < 0.045)
+    c.true("at the first row above the rut depth", d["rut_contact"][-1] > 2e-5 >= d["rut_contact"][-2])
+    c.true("the deck went on to its end", "wheel-tracking run done" in log and "expected error" in log)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
 def scene(args, c, name):
     work = tempfile.mkdtemp(prefix=f"asphalt-scene-{name}-")
     sample = make_sample(args, work)
@@ -162,6 +178,8 @@ if __name__ == "__main__":
         dtfrac(args, c)
     elif args.case == "defaults":
         defaults(args, c)
+    elif args.case == "stop_rut":
+        stop_rut(args, c)
     else:
         scene(args, c, args.case)
     c.finish()
