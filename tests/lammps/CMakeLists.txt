@@ -156,6 +156,7 @@ deck_check(scene.resume check_scenes.py resume scene)
 deck_check(scene.dtfrac check_scenes.py dtfrac scene)
 deck_check(scene.defaults check_scenes.py defaults scene)
 deck_check(scene.stop_rut check_scenes.py stop_rut scene)
+deck_check(scene.lost check_scenes.py lost scene)
 
 # --- stability on stiff and extreme scenes (tools/stability_suite.py) ------------------
 deck_check(stability.suite check_stability.py suite stability)

@@ -136,6 +136,41 @@ def stop_rut(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
+def lost(args, c):
+    """A free disk above the sample beside the wheel, moving up at 5 m/s (in a long run a
+    free disk kicked off the top by the load take-up drifts away in the same way), leaves
+    the box: the run goes on without it, the disks column counts it, and the end of the
+    run says so."""
+    work = tempfile.mkdtemp(prefix="asphalt-scene-lost-")
+    sample = make_sample(args, work)
+    # one more disk, free, above the sample beside the wheel's footprint, moving up
+    lines = open(sample).read().splitlines()
+    i = lines.index(next(l for l in lines if l.startswith("Atoms")))
+    rows = [l.split() for l in lines[i + 1:] if len(l.split()) >= 7]
+    n = len(rows)
+    W = max(float(r[4]) + 0.5 * float(r[2]) for r in rows)
+    top = max(float(r[5]) + 0.5 * float(r[2]) for r in rows)
+    R = 1.1e-3
+    extra = f"{n + 1} 1 {2 * R!r} {3 * 2650.0 / (4 * R)!r} {0.5 * W + 0.025 + 2 * R!r} {top + 3 * R!r} 0"
+    lines[i + 1 + next(k for k, l in enumerate(lines[i + 1:]) if len(l.split()) >= 7) + n - 1] += "\n" + extra
+    # (the data file's box is the mould: let it reach above the free disk)
+    lines = [f"0 {top + 6 * R!r} ylo yhi" if l.endswith("ylo yhi") else l for l in lines]
+    text = "\n".join(lines).replace(f"{n} atoms", f"{n + 1} atoms", 1)
+    text += "\nVelocities\n\n" + "\n".join(f"{k} 0 {5.0 if k == n + 1 else 0.0} 0 0 0 0" for k in range(1, n + 2)) + "\n"
+    with open(sample, "w") as f:
+        f.write(text)
+    d = run_deck(args, "confined", work, 1, sample, "lost", time="0.02", extra=("-var", "every", "500"))
+    n += 1
+    with open(os.path.join(work, "lost.log")) as f:
+        log = f.read()
+    c.true(f"the run reached its end ({d['t'][-1]:g} s)", d["t"][-1] > 0.0195)
+    c.true(f"disks: {int(d['disks'][0])} at the start, {int(d['disks'][-1])} at the end",
+           d["disks"][0] == n and d["disks"][-1] == n - 1)
+    c.true("the end of the run says one disk left", "NOTE: 1 disk(s) left the box and were dropped" in log)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
 def scene(args, c, name):
     work = tempfile.mkdtemp(prefix=f"asphalt-scene-{name}-")
     sample = make_sample(args, work)
@@ -180,6 +215,8 @@ if __name__ == "__main__":
         defaults(args, c)
     elif args.case == "stop_rut":
         stop_rut(args, c)
+    elif args.case == "lost":
+        lost(args, c)
     else:
         scene(args, c, args.case)
     c.finish()
