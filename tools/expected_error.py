@@ -21,23 +21,28 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def estimate(study, mscale, frac):
-    """(row, how) of the study that bounds these settings, or (None, reason)."""
+    """(row, how) of the study that bounds these settings, or (None, reason).  The error
+    is taken to grow with the density scaling and with the time-step fraction (as the
+    study shows): the bounding run is the one of the smallest studied scaling >= mscale
+    that has a fraction >= frac, and of that scaling the smallest such fraction."""
     runs = [r for r in study["runs"] if r.get("dt_fraction") is not None]
     if not runs:
         return None, "the study has no runs with a time step relative to the critical estimate"
+    if not (mscale > 0 and frac > 0):
+        return None, f"density scaling {mscale:g} and dt fraction {frac:g} must be > 0"
     scalings = sorted({r["mscale"] for r in runs})
-    above = [m for m in scalings if m >= mscale * (1 - 1e-6)]
-    if not above:
+    if mscale > scalings[-1] * (1 + 1e-6):
         return None, f"density scaling {mscale:g} is above the largest studied ({scalings[-1]:g})"
-    m = above[0]
-    ok = [r for r in runs if abs(r["mscale"] - m) <= 1e-6 * m and r["dt_fraction"] >= frac * (1 - 1e-3)]
-    if not ok:
-        fmax = max(r["dt_fraction"] for r in runs if abs(r["mscale"] - m) <= 1e-6 * m)
-        return None, f"dt = {frac:.3g} x the critical estimate is above the studied {fmax:g} x at density scaling {m:g}"
-    row = min(ok, key=lambda r: r["dt_fraction"])
-    how = "studied" if abs(m - mscale) <= 1e-6 * m and abs(row["dt_fraction"] - frac) <= 1e-3 * frac else \
-        f"bounded by the studied run at density scaling {m:g}, dt = {row['dt_fraction']:g} x critical"
-    return row, how
+    for m in (x for x in scalings if x >= mscale * (1 - 1e-6)):
+        ok = [r for r in runs if abs(r["mscale"] - m) <= 1e-6 * m and r["dt_fraction"] >= frac * (1 - 1e-3)]
+        if ok:
+            row = min(ok, key=lambda r: r["dt_fraction"])
+            exact = abs(m - mscale) <= 1e-6 * m and abs(row["dt_fraction"] - frac) <= 1e-3 * frac
+            return row, "studied" if exact else \
+                f"bounded by the studied run at density scaling {m:g}, dt = {row['dt_fraction']:g} x critical"
+    fmax = max(r["dt_fraction"] for r in runs if r["mscale"] >= mscale * (1 - 1e-6))
+    return None, f"dt = {frac:.3g} x the critical estimate is above the largest studied fraction {fmax:g} at density " \
+                 f"scalings >= {mscale:g}"
 
 
 def main(argv=None):

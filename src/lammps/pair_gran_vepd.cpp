@@ -409,7 +409,7 @@ void PairGranVepd::compute(int eflag, int vflag)
     eval<2>(history_update, create);
   else
     eval<3>(history_update, create);
-  if (update->setupflag && dt_check) check_packing_timestep();
+  if (update->setupflag) check_packing_timestep(create);
   if (create) {
     bonds_created = 1;
     std::vector<double> sum(created.size());
@@ -616,10 +616,12 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
 }
 
 // At the set-up of every run: the two-sided stability bounds of the packing as it
-// stands (every intact bond and every touching pair; vepd/stability.h).  Above the
-// "unstable" bound velocity Verlet certainly diverges: refused; between the two it
-// may: a warning.
-void PairGranVepd::check_packing_timestep()
+// stands (every intact bond and every touching pair, undamaged and sticking;
+// vepd/stability.h).  At the first run (bonds just made, nothing damaged or sliding)
+// velocity Verlet certainly diverges above the "unstable" bound: refused.  Later runs
+// may have damaged bonds and sliding contacts, which soften the packing below that
+// linearisation: a warning.  Between the two bounds it may diverge: a warning.
+void PairGranVepd::check_packing_timestep(bool first)
 {
   constexpr int NA = vepd::ParticleStiffness::SIZE;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
@@ -680,7 +682,10 @@ void PairGranVepd::check_packing_timestep()
                    "linear-law forces start at k_n times that overlap; settle or regenerate the sample "
                    "(tools/make_sample.py keeps them below 0.02)",
                    lin_overlap[1]);
-  if (out[0].dt >= std::numeric_limits<double>::max()) return;
+  if (out[0].dt >= std::numeric_limits<double>::max()) {    // no contact at all
+    dt_packing = pvector[0] = pvector[1] = 0.0;
+    return;
+  }
   dt_packing = out[0].dt;
   pvector[0] = comm->me == 0 ? out[0].dt : 0.0;
   pvector[1] = comm->me == 0 ? out[1].dt : 0.0;
@@ -690,17 +695,19 @@ void PairGranVepd::check_packing_timestep()
                    "pair gran/vepd: time step {:.6g}; the packing is stable below {:.6g} (atom {}) and "
                    "unstable above {:.6g} (atom {})\n",
                    dt, out[0].dt, out[0].tag, out[1].dt, out[1].tag);
+  if (dt_check == 0) return;
   const std::string why = fmt::format(
       "(atom {}: its mass and its contacts' stiffnesses); set timestep {:.6g} or less, below which "
       "the packing is stable",
       out[1].tag, out[0].dt);
   if (dt > out[1].dt) {
-    if (dt_check == 2)
+    if (dt_check == 2 && first)
       error->all(FLERR, "Pair gran/vepd: time step {:.6g} is above the stability limit {:.6g} of the packing {} "
                  "(or 'dt/check warn' to run anyway)", dt, out[1].dt, why);
     else if (comm->me == 0)
-      error->warning(FLERR, "Pair gran/vepd: time step {:.6g} is above the stability limit {:.6g} of the packing "
-                     "{}", dt, out[1].dt, why);
+      error->warning(FLERR, "Pair gran/vepd: time step {:.6g} is above the stability limit {:.6g} of the "
+                     "undamaged, sticking packing {} (a continued run is not refused: damage and sliding "
+                     "soften it)", dt, out[1].dt, why);
   } else if (dt > out[0].dt && comm->me == 0)
     error->warning(FLERR,
                    "Pair gran/vepd: time step {:.6g} is above the packing's guaranteed-stable bound {:.6g} "

@@ -127,7 +127,7 @@ class PairGranVepd : public Pair {
   void allocate();
   void build_categories();
   void check_timestep();
-  void check_packing_timestep();
+  void check_packing_timestep(bool first);
   int rcomm_ksum;              // reverse communication of ksum instead of the tallies
   std::vector<double> ksum;    // per atom: vepd::ParticleStiffness accumulators
   double dt_packing;           // the packing's stability bound at the last run's set-up

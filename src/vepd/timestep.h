@@ -46,8 +46,11 @@ inline double hard_timestep(double kn, double kt, double m_i, double m_j, double
 // From the Rayleigh quotient of the linearised, undamped system: a spring's stretch is
 // a_i.u_i + a_j.u_j and (a_i.u_i + a_j.u_j)^2 <= 2 (a_i.u_i)^2 + 2 (a_j.u_j)^2, with
 // a_i^T M_i^-1 a_i = 1/m_i (normal) and (1 + 1/c)/m_i (tangential: translation plus
-// rotation with lever R_i, I = c m R^2).  Sufficient for every packing, and exact for
-// two equal particles and for the interior of a chain of equal springs and masses.
+// rotation with lever R_i, I = c m R^2).  In 3D the two tangential springs of a contact
+// count once, not twice: their mass-normalised vectors are orthogonal with equal norms.
+// Sufficient for every packing (of the undamaged, sticking linearisation); exact for two
+// equal particles joined by a normal or a tangential spring alone and for the interior
+// of a chain of equal springs and masses.
 // contact_stiffness_sum adds one contact; packing_timestep is i's bound.
 inline double contact_stiffness_sum(double kn, double kt, double c_inertia) {
   return kn + (1.0 + 1.0 / c_inertia) * kt;

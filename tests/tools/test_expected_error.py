@@ -46,7 +46,12 @@ with tempfile.TemporaryDirectory() as d:
     o = run(1e5, 0.5)
     check("above the largest scaling: outside", "outside the studied range" in o and "above the largest" in o)
     o = run(1e4, 1.2)
-    check("a larger time step than studied: outside", "outside the studied range" in o and "above the studied 0.9" in o)
+    check("a larger time step than studied: outside", "outside the studied range" in o and "largest studied fraction 0.9" in o)
+    o = run(100, 0.7)
+    check("a fraction studied only at a larger scaling: bounded by that run",
+          "within 5 %" in o and "density scaling 10000, dt = 0.9 x critical" in o)
+    o = run(0, 0.5)
+    check("a scaling of 0: outside", "outside the studied range" in o)
     o = run(1, 0.3)
     check("the reference settings", "reference settings" in o)
     o = run(100, 0.5, time=600)

@@ -248,3 +248,139 @@ TEST(Timestep, UnstableBoundOfOneContactIsTheWallOscillator3D) {
       EXPECT_GE(u, hard_timestep(kn, kt, m, m, c));
     }
 }
+
+// ---- the accumulated blocks against the exact stiffness matrix, 2D and 3D ------------
+namespace packing3 {
+
+struct Spring {
+  int i, j;
+  double kn, kt;
+  double n[3];    // unit normal from j to i
+};
+
+// The exact K (6 DOFs per particle: u, theta) with the pair style's kinematics:
+// normal stretch n.(u_i - u_j), tangential t.(u_i - u_j) - (R_i th_i + R_j th_j).(n x t)
+// for an orthonormal pair of tangents (one, t = (-n_y, n_x), in 2D) chosen at random.
+Eigen::MatrixXd exact_K(int dim, int N, const std::vector<double>& R, const std::vector<Spring>& springs,
+                        std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(6 * N, 6 * N);
+  for (const auto& s : springs) {
+    const Eigen::Vector3d n(s.n[0], s.n[1], s.n[2]);
+    std::vector<Eigen::Vector3d> ts;
+    if (dim == 2) {
+      ts.emplace_back(-n[1], n[0], 0.0);
+    } else {
+      const Eigen::Vector3d a(U(rng), U(rng), U(rng));
+      const Eigen::Vector3d t1 = (a - n * n.dot(a)).normalized();
+      ts.push_back(t1);
+      ts.push_back(n.cross(t1));
+    }
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(6 * N);
+    for (int d = 0; d < 3; ++d) b(6 * s.i + d) = n[d], b(6 * s.j + d) = -n[d];
+    K += s.kn * b * b.transpose();
+    for (const auto& t : ts) {
+      b.setZero();
+      const Eigen::Vector3d nxt = n.cross(t);
+      for (int d = 0; d < 3; ++d) {
+        b(6 * s.i + d) = t[d];
+        b(6 * s.j + d) = -t[d];
+        b(6 * s.i + 3 + d) = -R[s.i] * nxt[d];
+        b(6 * s.j + 3 + d) = -R[s.j] * nxt[d];
+      }
+      K += s.kt * b * b.transpose();
+    }
+  }
+  return K;
+}
+
+int upper(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return a * 6 - a * (a - 1) / 2 + (b - a);
+}
+
+}  // namespace packing3
+
+TEST(Timestep, PackingBlocksAndBoundsMatchTheExactMatrix2D3D) {
+  using namespace packing3;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  for (int dim : {2, 3}) {
+    const double c = dim == 2 ? 0.5 : 0.4;
+    double lo_ratio = 1.0, hi_ratio = 1.0;
+    for (int trial = 0; trial < 12; ++trial) {
+      const int nx = dim == 2 ? 6 : 4, N = dim == 2 ? nx * nx : nx * nx * nx;
+      std::vector<double> R(N), m(N);
+      std::vector<std::array<double, 3>> x(N);
+      for (int i = 0; i < N; ++i) {
+        R[i] = 1e-3 * (1.0 + 0.3 * U(rng));
+        m[i] = 2650.0 * R[i] * R[i] * (dim == 3 ? 4.19 * R[i] : kPi) * (1.0 + (trial % 2) * 20.0 * U(rng));
+        const int ix = i % nx, iy = (i / nx) % nx, iz = i / (nx * nx);
+        x[i] = {2.1e-3 * ix + 0.3e-3 * U(rng), 2.1e-3 * iy + 0.3e-3 * U(rng),
+                dim == 3 ? 2.1e-3 * iz + 0.3e-3 * U(rng) : 0.0};
+      }
+      std::vector<Spring> sp;
+      for (int i = 0; i < N; ++i)
+        for (int j = 0; j < i; ++j) {
+          const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+          const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+          if (r > 1.3 * (R[i] + R[j])) continue;
+          const double kn = (0.5 + U(rng)) * 3e5;
+          sp.push_back({i, j, kn, kn / (0.5 + 2.0 * U(rng)), {d[0] / r, d[1] / r, d[2] / r}});
+        }
+      const Eigen::MatrixXd K = exact_K(dim, N, R, sp, rng);
+      std::vector<std::array<double, ParticleStiffness::SIZE>> acc(N);
+      for (auto& a : acc) a.fill(0.0);
+      for (const auto& s : sp) {
+        const double nj[3] = {-s.n[0], -s.n[1], -s.n[2]};
+        ParticleStiffness::add_contact(acc[s.i].data(), dim, s.kn, s.kt, s.n, R[s.i], c);
+        ParticleStiffness::add_contact(acc[s.j].data(), dim, s.kn, s.kt, nj, R[s.j], c);
+      }
+      Eigen::VectorXd w(6 * N);
+      for (int i = 0; i < N; ++i)
+        for (int d = 0; d < 3; ++d) {
+          w(6 * i + d) = 1.0 / std::sqrt(m[i]);
+          w(6 * i + 3 + d) = 1.0 / std::sqrt(c * m[i] * R[i] * R[i]);
+        }
+      const Eigen::MatrixXd A = w.asDiagonal() * K * w.asDiagonal();
+      const double dt_exact =
+          2.0 / std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
+      double lo = std::numeric_limits<double>::infinity(), hi = lo;
+      for (int i = 0; i < N; ++i) {
+        for (int a = 0; a < 6; ++a)    // the accumulated block is the exact matrix's block
+          for (int b = 0; b < 6; ++b)
+            ASSERT_NEAR(acc[i][upper(a, b)], K(6 * i + a, 6 * i + b), 1e-12 * K(6 * i, 6 * i))
+                << "dim " << dim << " particle " << i << " entry " << a << "," << b;
+        double s, u;
+        ParticleStiffness::bounds(acc[i].data(), m[i], R[i], c, s, u);
+        lo = std::min(lo, s);
+        hi = std::min(hi, u);
+      }
+      ASSERT_LE(lo, dt_exact * (1.0 + 1e-12)) << "dim " << dim << " trial " << trial;
+      ASSERT_GE(hi, dt_exact * (1.0 - 1e-12)) << "dim " << dim << " trial " << trial;
+      lo_ratio = std::min(lo_ratio, lo / dt_exact);
+      hi_ratio = std::max(hi_ratio, hi / dt_exact);
+    }
+    EXPECT_GT(lo_ratio, 0.3) << dim;
+    EXPECT_LT(hi_ratio, 2.0) << dim;
+  }
+}
+
+TEST(Timestep, PackingBoundOfATangentialPairIsExact) {
+  // two equal discs (spheres) joined by a tangential spring only: omega^2 = 2 kt (1 + 1/c)/m,
+  // which is what the stiffness sum gives -- a wrong rotational factor fails here
+  const double kt = 1.25e5, m = 2e-3, R = 1e-3;
+  for (int dim : {2, 3}) {
+    const double c = dim == 2 ? 0.5 : 0.4;
+    std::mt19937 rng(1);
+    const std::vector<packing3::Spring> one{{0, 1, 0.0, kt, {0.6, 0.8, 0.0}}};
+    const Eigen::MatrixXd K = packing3::exact_K(dim, 2, {R, R}, one, rng);
+    Eigen::VectorXd w(12);
+    for (int i = 0; i < 2; ++i)
+      for (int d = 0; d < 3; ++d) w(6 * i + d) = 1.0 / std::sqrt(m), w(6 * i + 3 + d) = 1.0 / std::sqrt(c * m * R * R);
+    const Eigen::MatrixXd A = w.asDiagonal() * K * w.asDiagonal();
+    const double w2 = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+    EXPECT_NEAR(w2, 2.0 * kt * (1.0 + 1.0 / c) / m, 1e-9 * w2) << dim;
+    EXPECT_NEAR(packing_timestep(m, contact_stiffness_sum(0.0, kt, c)), 2.0 / std::sqrt(w2), 1e-12) << dim;
+  }
+}
