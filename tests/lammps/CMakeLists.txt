@@ -160,3 +160,7 @@ deck_check(scene.lost check_scenes.py lost scene)
 
 # --- stability on stiff and extreme scenes (tools/stability_suite.py) ------------------
 deck_check(stability.suite check_stability.py suite stability)
+
+# --- regression: the short confined and unconfined runs against recorded results -----
+deck_check(regression.confined check_regression.py confined regression)
+deck_check(regression.unconfined check_regression.py unconfined regression)

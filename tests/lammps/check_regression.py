@@ -1,0 +1,87 @@
+"""Regression tests of the scenes (issue 8): the short confined and unconfined runs --
+a 60 x 25 mm AC10 sample (seed 1), 2 s of static loading at the decks' defaults --
+compared with the results recorded in tests/lammps/regression/<scene>.json.  A change
+in the model, the rig or the decks that moves the rut depth, the wall forces or lateral
+deformation, or the bond counts fails here.  After an intended change, record again:
+
+  python3 tests/lammps/check_regression.py confined --lmp build/lmp --update
+
+The tolerances allow round-off of another compiler or CPU, not a different result: the
+rut depth to 1e-4 of its final value at every recorded time, the side forces and gauges
+to 1e-3, the bond counts to 1."""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import lmptest
+
+ROOT = os.path.abspath(os.path.join(lmptest.HERE, "..", ".."))
+REF = os.path.join(lmptest.HERE, "regression")
+KEYS = ("t", "rut_contact", "wall_left", "wall_right", "lateral_left", "lateral_right", "intact", "broken")
+
+
+def table(path):
+    with open(path) as f:
+        head = next(l for l in f if l.startswith("#")).lstrip("# ").split()
+    rows = [[float(x) for x in l.split()] for l in open(path) if l.strip() and not l.startswith("#")]
+    return {k: [r[i] for r in rows] for i, k in enumerate(head)}
+
+
+def run(args, scene, work):
+    sample = os.path.join(work, "sample.data")
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "make_sample.py"), "--width", "0.06", "--height",
+                    "0.025", "--seed", "1", "--out", sample, "--quiet", "--lmp", lmptest.shlex.split(args.lmp)[0]],
+                   check=True, capture_output=True)
+    prefix = os.path.join(work, scene)
+    r = subprocess.run([*lmptest.shlex.split(args.lmp), "-in", f"in.{scene}", "-var", "sample", sample,
+                        "-var", "time", "2", "-var", "every", "2000", "-var", "prefix", prefix,
+                        "-log", prefix + ".log", "-screen", "none", "-nocite"],
+                       cwd=os.path.join(ROOT, "examples", scene), capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SystemExit(f"FAILED: the {scene} deck: {r.stdout[-2000:]}{r.stderr[-2000:]}")
+    d = table(prefix + ".rut.dat")
+    return {k: d[k] for k in KEYS}
+
+
+if __name__ == "__main__":
+    ap = lmptest.argparse.ArgumentParser()
+    ap.add_argument("case", choices=("confined", "unconfined"))
+    ap.add_argument("--lmp", required=True)
+    ap.add_argument("--mpiexec", default="mpirun")
+    ap.add_argument("--keep", action="store_true")
+    ap.add_argument("--update", action="store_true", help="record this run as the reference")
+    args = ap.parse_args()
+    first = lmptest.shlex.split(args.lmp)[0]
+    if os.path.exists(first):    # the decks and the generator run in other folders
+        args.lmp = args.lmp.replace(first, os.path.abspath(first), 1)
+    with tempfile.TemporaryDirectory() as work:
+        now = run(args, args.case, work)
+    path = os.path.join(REF, f"{args.case}.json")
+    if args.update:
+        with open(path, "w") as f:
+            json.dump({"what": "tests/lammps/check_regression.py: 60 x 25 mm AC10 sample, seed 1, 2 s of static "
+                               "loading, the decks' defaults", **now}, f, indent=0)
+        print(f"recorded {path}")
+        sys.exit(0)
+    ref = json.load(open(path))
+    c = lmptest.Checker(f"regression.{args.case}")
+    c.true(f"the same output times ({len(now['t'])} rows, reference {len(ref['t'])})",
+           len(now["t"]) == len(ref["t"]) and all(abs(a - b) <= 1e-9 for a, b in zip(now["t"], ref["t"])))
+    if len(now["t"]) == len(ref["t"]):
+        scale = abs(ref["rut_contact"][-1])
+        worst = max(abs(a - b) for a, b in zip(now["rut_contact"], ref["rut_contact"]))
+        c.true(f"rut depth: largest difference {worst:.3g} m of {scale:.3g} m (tolerance 1e-4 of it)",
+               worst <= 1e-4 * scale)
+        side = ("wall_left", "wall_right") if args.case == "confined" else ("lateral_left", "lateral_right")
+        for k in side:
+            s = max(abs(x) for x in ref[k]) or 1.0
+            w = max(abs(a - b) for a, b in zip(now[k], ref[k]))
+            c.true(f"{k}: largest difference {w:.3g} of {s:.3g} (tolerance 1e-3 of it)", w <= 1e-3 * s)
+        for k in ("intact", "broken"):
+            w = max(abs(a - b) for a, b in zip(now[k], ref[k]))
+            c.true(f"{k} bonds: largest difference {w:g} (tolerance 1)", w <= 1)
+        c.true("the rut grows over the run", ref["rut_contact"][-1] > ref["rut_contact"][len(ref["t"]) // 2] > 0)
+    c.finish()
