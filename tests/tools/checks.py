@@ -1,20 +1,13 @@
-"""A minimal assertion collector for the tool tests: every check is counted, every
-failure reported, and the closing line is the plain 'N passed, N failed'."""
+"""The tool tests' assertion collector: the deck tests' lmptest.Checker (every check
+counted, every failure reported, a closing 'N passed, N failed'), called as check(what, cond)."""
 
+import os
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "lammps"))
+from lmptest import Checker  # noqa: E402
 
-class Checks:
-    def __init__(self, name):
-        self.name, self.failures, self.count = name, [], 0
 
+class Checks(Checker):
     def __call__(self, what, cond):
-        self.count += 1
-        if not cond:
-            self.failures.append(what)
-
-    def finish(self):
-        for f in self.failures:
-            print("FAIL:", f)
-        print(f"{self.name}: {self.count - len(self.failures)} passed, {len(self.failures)} failed")
-        sys.exit(1 if self.failures else 0)
+        self.true(what, cond)
