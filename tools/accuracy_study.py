@@ -36,8 +36,9 @@ def load(path):
     return {k: d[:, i] for i, k in enumerate(head)}
 
 
-def deck_cmd(lmp, scene, sample, t_load, mscale, dt, prefix, every):
+def deck_cmd(lmp, scene, sample, t_load, mscale, dt, prefix, every, loading="static"):
     return [*lmp.split(), "-in", f"in.{scene}", "-var", "sample", os.path.abspath(sample),
+            "-var", "loading", loading,
             "-var", "time", repr(t_load), "-var", "mscale", repr(mscale), "-var", "dt", repr(dt),
             "-var", "every", str(every), "-var", "prefix", os.path.abspath(prefix),
             "-log", os.path.abspath(prefix) + ".log", "-screen", "none", "-nocite"]
@@ -55,7 +56,7 @@ def critical(lmp, examples, scene, sample, mscale, work):
     return float(m.group(1))
 
 
-def run(lmp, examples, scene, sample, t_load, mscale, dt, prefix, reuse, rows=400):
+def run(lmp, examples, scene, sample, t_load, mscale, dt, prefix, reuse, rows=400, loading="static"):
     """Wall time and rut.dat of one run.  reuse: a complete PREFIX.rut.dat of an earlier
     study is taken as it is, with its last CPU time as the wall time."""
     path = prefix + ".rut.dat"
@@ -65,7 +66,7 @@ def run(lmp, examples, scene, sample, t_load, mscale, dt, prefix, reuse, rows=40
         if len(d["t"]) and d["t"][-1] >= t_load - (every + 2) * dt:    # the last row of a full run
             return float(d["cpu"][-1]), d
     t0 = time.time()
-    subprocess.run(deck_cmd(lmp, scene, sample, t_load, mscale, dt, prefix, every),
+    subprocess.run(deck_cmd(lmp, scene, sample, t_load, mscale, dt, prefix, every, loading),
                    cwd=os.path.join(examples, scene), check=True)
     return time.time() - t0, load(path)
 
@@ -125,6 +126,8 @@ def main(argv=None):
     p.add_argument("--sample", required=True)
     p.add_argument("--scene", default="confined")
     p.add_argument("--time", type=float, default=20.0, help="loading time of each run (s)")
+    p.add_argument("--loading", default="static", choices=("static", "cyclic"),
+                   help="the deck's load schedule (cyclic: --time is the test time, load on and off)")
     p.add_argument("--ladder", default="1:0.5c,100:0.5c,1e3:0.5c,1e4:0.5c,1e4:0.9c,1e5:0.5c,1e6:0.5c",
                    help="mscale:dt entries (dt in s, or a fraction of the critical estimate: 0.5c); "
                         "the first is the reference")
@@ -133,6 +136,7 @@ def main(argv=None):
     p.add_argument("--examples", default=os.path.join(ROOT, "examples"),
                    help="the examples folder to run (a copy keeps a long study safe from edits: "
                         "LAMMPS reads a deck as it goes)")
+    p.add_argument("--rows", type=int, default=400, help="rows of each run's rut.dat (output interval)")
     p.add_argument("--reuse", action="store_true", help="keep complete runs of an earlier study with the same --out")
     p.add_argument("--replot", default=None, help="only redraw the PNG of a study's JSON file (to --out.png)")
     a = p.parse_args(argv)
@@ -151,7 +155,8 @@ def main(argv=None):
             ladder.append((ms, float(dt), None))
     results = []
     for k, (ms, dt, frac) in enumerate(ladder):
-        wall, d = run(a.lmp, a.examples, a.scene, a.sample, a.time, ms, dt, f"{a.out}_{k}", a.reuse)
+        wall, d = run(a.lmp, a.examples, a.scene, a.sample, a.time, ms, dt, f"{a.out}_{k}", a.reuse,
+                      rows=a.rows, loading=a.loading)
         results.append((ms, dt, frac, wall, d))
         print(f"run {k}: mscale {ms:g}, dt {dt:.4g} s: {wall:.1f} s", file=sys.stderr)
     ref = results[0][4]
@@ -172,7 +177,7 @@ def main(argv=None):
     with open(a.out + ".md", "w") as f:
         f.write(text + "\n")
     with open(a.out + ".json", "w") as f:
-        json.dump({"scene": a.scene, "sample": os.path.basename(a.sample), "time": a.time,
+        json.dump({"scene": a.scene, "loading": a.loading, "sample": os.path.basename(a.sample), "time": a.time,
                    "final_rut_reference": float(ref["rut_contact"][-1]), "runs": table}, f, indent=1)
     plot(table, a.scene, a.time, a.out + ".png")
     print(f"table: {a.out}.md, {a.out}.json, plot: {a.out}.png", file=sys.stderr)
