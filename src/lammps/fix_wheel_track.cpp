@@ -106,7 +106,7 @@ std::string canonical_path(const std::string &p)
 
 /* fix ID group wheel/track file material_1 ... material_N keyword value ... */
 FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), confined(false), cyclic(false), servo_control(true), load(700.0),
+    Fix(lmp, narg, arg), confined(false), cyclic(false), haversine(false), servo_control(true), load(700.0),
     ramp(0.01), t_pass(0.0837), passes_per_min(53.0), alpha(0.05), vmax(0.05), full_tol(0.01),
     thickness(1.0), overlap_tol(0.05), gauge_band(0.002), full_wait(0.01), user_thickness(false),
     user_wheel_w(false), user_wheel_h(false), warned_pair(false), warned_full(false),
@@ -145,7 +145,8 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
                                    "wheel/width", "wheel/height", "wheel/x", "wheel/y",
                                    "load",        "ramp",    "loading",    "pass",
                                    "passes/min",  "servo",   "control",    "full/tol",
-                                   "gauge",       "thickness", "overlap/tol", "full/wait"};
+                                   "gauge",       "thickness", "overlap/tol", "full/wait",
+                                   "pulse"};
   auto is_keyword = [&](const char *s) {
     for (const char *k : keywords)
       if (strcmp(s, k) == 0) return true;
@@ -249,6 +250,16 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix wheel/track: loading must be static or cyclic, not '{}'",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (key == "pulse") {
+      need(iarg, 1);
+      if (strcmp(arg[iarg + 1], "square") == 0)
+        haversine = false;
+      else if (strcmp(arg[iarg + 1], "haversine") == 0)
+        haversine = true;
+      else
+        error->all(FLERR, "Fix wheel/track: pulse must be square or haversine, not '{}'",
+                   arg[iarg + 1]);
+      iarg += 2;
     } else if (key == "pass") {
       need(iarg, 1);
       t_pass = num(arg[iarg + 1]);
@@ -315,10 +326,13 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR,
                  "Illegal fix wheel/track keyword '{}' (keywords: mode sample plate walls "
                  "wheel/width wheel/height wheel/x wheel/y load ramp loading pass passes/min "
-                 "servo control full/tol full/wait gauge thickness overlap/tol)",
+                 "servo control full/tol full/wait gauge thickness overlap/tol pulse)",
                  key);
     }
   }
+  if (haversine && !cyclic)
+    error->all(FLERR, "Fix wheel/track: pulse haversine needs loading cyclic (a static load has "
+                      "no pulses)");
   if (cyclic && t_pass >= 60.0 / passes_per_min)
     error->all(FLERR,
                "Fix wheel/track: pass = {} s must be shorter than the pass period 60/passes/min "
@@ -526,11 +540,11 @@ void FixWheelTrack::set_geometry()
 
   if (comm->me == 0)
     utils::logmesg(lmp,
-                   "fix wheel/track: {} rig, {} loading: sample x [{:.6g}, {:.6g}] top y {:.6g}; "
+                   "fix wheel/track: {} rig, {}{} loading: sample x [{:.6g}, {:.6g}] top y {:.6g}; "
                    "plate y {:.6g}, x [{:.6g}, {:.6g}]{}; wheel x [{:.6g}, {:.6g}], bottom y "
                    "{:.6g}, height {:.6g}; load {:.6g} N/m; gauges at y {:.6g} (band {:.6g})\n",
                    confined ? "confined" : "unconfined", cyclic ? "cyclic" : "static",
-                   sample_xlo, sample_xhi, sample_ytop, plate_y, plate_xlo, plate_xhi,
+                   cyclic ? (haversine ? " (haversine pulses)" : " (square pulses)") : "", sample_xlo, sample_xhi, sample_ytop, plate_y, plate_xlo, plate_xhi,
                    confined ? fmt::format("; walls at x {:.6g} and {:.6g}", wall_xlo, wall_xhi)
                             : std::string(),
                    wx0, wx1, wheel_y, wheel_h, load, gauge_y, gauge_band);
@@ -622,7 +636,23 @@ double FixWheelTrack::schedule(double t) const
   const double eps = 1e-6 * update->dt;
   const double k = std::floor((t + eps) / period);
   const double tm = t - k * period;
-  return tm < t_pass - eps ? load : 0.0;
+  if (tm >= t_pass - eps) return 0.0;
+  if (!haversine) return load;
+  // the load of a wheel rolling over the section: rises and falls smoothly over the pass
+  const double s = std::sin(3.14159265358979323846 * tm / t_pass);
+  return load * s * s;
+}
+
+/* The full load is applied: static, from the end of the ramp; cyclic, in a pass (square)
+   or from the peak of a pass on (haversine), to the end of that pass. */
+bool FixWheelTrack::full_load_applied(double t) const
+{
+  if (!cyclic) return schedule(t) >= load;
+  const double period = 60.0 / passes_per_min;
+  const double eps = 1e-6 * update->dt;
+  const double tm = t - std::floor((t + eps) / period) * period;
+  if (tm >= t_pass - eps) return false;
+  return !haversine || tm >= 0.5 * t_pass - eps;
 }
 
 /* Equivalent passes: the loading time over the pass time (static) or the passes done
@@ -669,11 +699,12 @@ void FixWheelTrack::post_force(int /*vflag*/)
   // at the latest, full/wait after the full load was first applied (static: the end of
   // the ramp; cyclic: the start of the first pass) or at the first pass's last loaded
   // step, with a warning (a servo lagging a creeping sample never gets there).
-  if (started && !full && load_now >= load) {
-    const bool carried = fwheel >= (1.0 - full_tol) * load * thickness;
-    const double t_applied = cyclic ? 0.0 : ramp;
+  if (started && !full && full_load_applied(t_load)) {
+    // a haversine pulse peaks for one step: the reference is its peak, carried or not
+    const bool carried = (cyclic && haversine) || fwheel >= (1.0 - full_tol) * load * thickness;
+    const double t_applied = cyclic ? (haversine ? 0.5 * t_pass : 0.0) : ramp;
     const bool timeout = t_load >= t_applied + full_wait - 1e-6 * dt ||
-        (cyclic && schedule(t_load + dt) < load);
+        (cyclic && !full_load_applied(t_load + dt));
     if (carried || timeout) {
       full = true;
       y_full = wheel_y;

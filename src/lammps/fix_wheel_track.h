@@ -65,6 +65,7 @@ class FixWheelTrack : public Fix {
   std::vector<vepd::LinearStiffness> type_k; // index type-1: kn = 2 E t, kt (set in init)
   bool confined;
   bool cyclic;
+  bool haversine;    // cyclic pulse shape: load sin^2(pi tm / pass), else a step
   bool servo_control;                        // false: control fixed (the wheel never moves)
   double load, ramp, t_pass, passes_per_min, alpha, vmax, full_tol, thickness, overlap_tol;
   double gauge_band;
@@ -112,6 +113,7 @@ class FixWheelTrack : public Fix {
   void set_geometry();
   void check_overlaps();
   double schedule(double t) const;
+  bool full_load_applied(double t) const;
   void check_pair();
   double passes(double t) const;
   void contacts(bool update_history);

@@ -105,6 +105,7 @@ deck_error(vepd.error.compute_other_pair in.vepd_error "ERROR: Compute vepd/loca
 deck_check(wheel.single_static check_wheel.py single_static)
 deck_check(wheel.thickness check_wheel.py thickness)
 deck_check(wheel.cyclic check_wheel.py cyclic)
+deck_check(wheel.haversine check_wheel.py haversine)
 deck_check(wheel.corner check_wheel.py corner)
 deck_check(wheel.corner_thickness check_wheel.py corner_thickness)
 deck_check(wheel.start check_wheel.py start)
@@ -140,6 +141,8 @@ deck_error(wheel.error.plate_width in.wheel_error "ERROR: Fix wheel/track: the p
 deck_error(wheel.error.ramp in.wheel_error "ERROR: Fix wheel/track: ramp = -1 must be >= 0" ${WHEEL_ERR} -var case 21)
 deck_error(wheel.error.wheel_overlap in.wheel_error "ERROR: Fix wheel/track: the wheel is not above the sample: its bottom y = 0.003 is below the top of the particles under it \\(the lowest bottom that clears every particle, corners and sides included, is y = 0.0044142.*: it overlaps particles by up to 0.66666" ${WHEEL_ERR} -var case 22)
 deck_error(wheel.error.full_wait in.wheel_error "ERROR: Fix wheel/track: full/wait = 0 must be > 0" ${WHEEL_ERR} -var case 23)
+deck_error(wheel.error.pulse in.wheel_error "ERROR: Fix wheel/track: pulse must be square or haversine, not 'sine'" ${WHEEL_ERR} -var case 24)
+deck_error(wheel.error.pulse_static in.wheel_error "ERROR: Fix wheel/track: pulse haversine needs loading cyclic" ${WHEEL_ERR} -var case 25)
 deck_error(wheel.error.pair_thickness in.wheel_pair "ERROR: Fix wheel/track: thickness = 1 differs from pair gran/vepd's thickness = 0.5" -var potdir ${PROJECT_SOURCE_DIR}/potentials -var extra "thickness 1")
 
 # --- sample generator (tools/make_sample.py; docs/sample-generation.md) -----------------
@@ -157,6 +160,8 @@ deck_check(scene.dtfrac check_scenes.py dtfrac scene)
 deck_check(scene.defaults check_scenes.py defaults scene)
 deck_check(scene.stop_rut check_scenes.py stop_rut scene)
 deck_check(scene.lost check_scenes.py lost scene)
+deck_check(scene.frames check_scenes.py frames scene)
+deck_check(scene.gravity check_scenes.py gravity scene)
 
 # --- stability on stiff and extreme scenes (tools/stability_suite.py) ------------------
 deck_check(stability.suite check_stability.py suite stability)
@@ -164,3 +169,4 @@ deck_check(stability.suite check_stability.py suite stability)
 # --- regression: the short confined and unconfined runs against recorded results -----
 deck_check(regression.confined check_regression.py confined regression)
 deck_check(regression.unconfined check_regression.py unconfined regression)
+deck_check(regression.cyclic check_regression.py cyclic regression)

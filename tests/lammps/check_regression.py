@@ -1,6 +1,7 @@
 """Regression tests of the scenes (issue 8): the short confined and unconfined runs --
-a 60 x 25 mm AC10 sample (seed 1), 2 s of static loading at the decks' defaults --
-compared with the results recorded in tests/lammps/regression/<scene>.json.  A change
+a 60 x 25 mm AC10 sample (seed 1), 2 s of static loading at the decks' defaults -- and
+a short cyclic unconfined one (1.2 s, haversine pulses, density scaling 10), compared
+with the results recorded in tests/lammps/regression/<case>.json.  A change
 in the model, the rig or the decks that moves the rut depth, the wall forces or lateral
 deformation, or the bond counts fails here.  After an intended change, record again:
 
@@ -30,14 +31,22 @@ def table(path):
     return {k: [r[i] for r in rows] for i, k in enumerate(head)}
 
 
-def run(args, scene, work):
+# case -> (deck, extra -var settings); cyclic: one pass and the rest after it plus the start
+# of the next, haversine pulses at density scaling 10 (docs/results.md: cyclic loading)
+CASES = {"confined": ("confined", ("-var", "time", "2")),
+         "unconfined": ("unconfined", ("-var", "time", "2")),
+         "cyclic": ("unconfined", ("-var", "time", "1.2", "-var", "loading", "cyclic", "-var", "mscale", "10"))}
+
+
+def run(args, case, work):
+    scene, extra = CASES[case]
     sample = os.path.join(work, "sample.data")
     subprocess.run([sys.executable, os.path.join(ROOT, "tools", "make_sample.py"), "--width", "0.06", "--height",
                     "0.025", "--seed", "1", "--out", sample, "--quiet", "--lmp", lmptest.shlex.split(args.lmp)[0]],
                    check=True, capture_output=True)
-    prefix = os.path.join(work, scene)
+    prefix = os.path.join(work, case)
     r = subprocess.run([*lmptest.shlex.split(args.lmp), "-in", f"in.{scene}", "-var", "sample", sample,
-                        "-var", "time", "2", "-var", "every", "2000", "-var", "prefix", prefix,
+                        *extra, "-var", "every", "2000", "-var", "prefix", prefix,
                         "-log", prefix + ".log", "-screen", "none", "-nocite"],
                        cwd=os.path.join(ROOT, "examples", scene), capture_output=True, text=True)
     if r.returncode != 0:
@@ -48,7 +57,7 @@ def run(args, scene, work):
 
 if __name__ == "__main__":
     ap = lmptest.argparse.ArgumentParser()
-    ap.add_argument("case", choices=("confined", "unconfined"))
+    ap.add_argument("case", choices=tuple(CASES))
     ap.add_argument("--lmp", required=True)
     ap.add_argument("--mpiexec", default="mpirun")
     ap.add_argument("--keep", action="store_true")
@@ -62,8 +71,9 @@ if __name__ == "__main__":
     path = os.path.join(REF, f"{args.case}.json")
     if args.update:
         with open(path, "w") as f:
-            json.dump({"what": "tests/lammps/check_regression.py: 60 x 25 mm AC10 sample, seed 1, 2 s of static "
-                               "loading, the decks' defaults", **now}, f, indent=0)
+            json.dump({"what": f"tests/lammps/check_regression.py: 60 x 25 mm AC10 sample, seed 1, deck "
+                               f"{CASES[args.case][0]}, the decks' defaults but {' '.join(CASES[args.case][1])}",
+                       **now}, f, indent=0)
         print(f"recorded {path}")
         sys.exit(0)
     ref = json.load(open(path))
@@ -75,7 +85,7 @@ if __name__ == "__main__":
         worst = max(abs(a - b) for a, b in zip(now["rut_contact"], ref["rut_contact"]))
         c.true(f"rut depth: largest difference {worst:.3g} m of {scale:.3g} m (tolerance 1e-4 of it)",
                worst <= 1e-4 * scale)
-        side = ("wall_left", "wall_right") if args.case == "confined" else ("lateral_left", "lateral_right")
+        side = ("wall_left", "wall_right") if CASES[args.case][0] == "confined" else ("lateral_left", "lateral_right")
         for k in side:
             s = max(abs(x) for x in ref[k]) or 1.0
             w = max(abs(a - b) for a, b in zip(now[k], ref[k]))
@@ -83,5 +93,8 @@ if __name__ == "__main__":
         for k in ("intact", "broken"):
             w = max(abs(a - b) for a, b in zip(now[k], ref[k]))
             c.true(f"{k} bonds: largest difference {w:g} (tolerance 1)", w <= 1)
-        c.true("the rut grows over the run", ref["rut_contact"][-1] > ref["rut_contact"][len(ref["t"]) // 2] > 0)
+        if args.case == "cyclic":    # the wheel lifts off between passes: rut depth < 0 there
+            c.true("the passes load the sample", max(ref["rut_contact"]) > 0 and ref["rut_contact"][-1] > 0)
+        else:
+            c.true("the rut grows over the run", ref["rut_contact"][-1] > ref["rut_contact"][len(ref["t"]) // 2] > 0)
     c.finish()

@@ -4,6 +4,7 @@ what the rig and the law promise (the wheel carries the load, the rut grows, the
 push back in the confined test, nothing fails to converge) and that 2 ranks give the
 same rut-depth history."""
 
+import math
 import os
 import re
 import shutil
@@ -171,6 +172,69 @@ def lost(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
+def frames(args, c):
+    """-var frames F: F + 1 dump frames, at steps k * floor(steps / F); without it (and
+    without -var dump) no dump."""
+    work = tempfile.mkdtemp(prefix="asphalt-scene-frames-")
+    sample = make_sample(args, work)
+    run_deck(args, "confined", work, 1, sample, "fr", time="0.005", extra=("-var", "frames", "4"))
+
+    def steps(path):
+        with open(path) as f:
+            lines = f.read().splitlines()
+        return [int(lines[i + 1]) for i, l in enumerate(lines) if l.startswith("ITEM: TIMESTEP")]
+    for dump in ("fr.atoms.dump", "fr.bonds.dump"):
+        got = steps(os.path.join(work, dump))
+        c.true(f"{dump}: frames at steps 0, 1250, ..., 5000 ({got})", got == [0, 1250, 2500, 3750, 5000])
+    run_deck(args, "confined", work, 1, sample, "none", time="0.001")
+    c.true("no dump by default", not os.path.exists(os.path.join(work, "none.atoms.dump")))
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def weight(sample, rho=2650.0, g=9.81):
+    """The sample's real weight per metre of thickness (disks: pi r^2 rho g)."""
+    total, atoms = 0.0, False
+    with open(sample) as f:
+        for line in f:
+            w = line.split()
+            if line.startswith("Atoms"):
+                atoms = True
+            elif atoms and w and not w[0][0].isdigit():
+                break
+            elif atoms and len(w) >= 7:
+                total += math.pi * (0.5 * float(w[2])) ** 2 * rho * g
+    return total
+
+
+def gravity(args, c):
+    """Cyclic loading has gravity by default, the real weight at any density scaling: while
+    the load is off, the plate carries the sample's weight (it stays on the plate). Static
+    loading has none, and -var gravity 0 turns it off."""
+    work = tempfile.mkdtemp(prefix="asphalt-scene-gravity-")
+    sample = make_sample(args, work)
+    W = weight(sample)
+    d = run_deck(args, "unconfined", work, 1, sample, "cyc", time="0.6",
+                 extra=("-var", "loading", "cyclic", "-var", "mscale", "10", "-var", "dt", "0", "-var", "every", "200"))
+    with open(os.path.join(work, "cyc.log")) as f:
+        log = f.read()
+    m = re.search(r"^fix grav all gravity ([0-9][0-9.eE+-]*) vector 0 -1 0", log, re.M)
+    c.true("cyclic: gravity g / mscale on the scaled masses", m is not None and abs(float(m.group(1)) - 0.981) < 1e-9)
+    rest = [p for t, p in zip(d["t"], d["plate"]) if 0.3 <= t <= 0.6]
+    mean = sum(rest) / max(1, len(rest))
+    c.close(f"cyclic, load off: the plate carries the real weight ({len(rest)} rows)", mean, W, rtol=0.05)
+    c.true("cyclic, load off: the sample stays on the plate", len(rest) > 10 and min(rest) > 0.5 * W)
+    c.true("the wheel carried the pulse", max(d["wheel_force"]) > 0.9 * 700.0)
+    run_deck(args, "unconfined", work, 1, sample, "stat", time="0.001")
+    run_deck(args, "unconfined", work, 1, sample, "off", time="0.001",
+             extra=("-var", "loading", "cyclic", "-var", "gravity", "0"))
+    for prefix in ("stat", "off"):
+        with open(os.path.join(work, prefix + ".log")) as f:
+            c.true(f"{prefix}: no gravity", re.search(r"^fix grav ", f.read(), re.M) is None)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
 def scene(args, c, name):
     work = tempfile.mkdtemp(prefix=f"asphalt-scene-{name}-")
     sample = make_sample(args, work)
@@ -217,6 +281,10 @@ if __name__ == "__main__":
         stop_rut(args, c)
     elif args.case == "lost":
         lost(args, c)
+    elif args.case == "frames":
+        frames(args, c)
+    elif args.case == "gravity":
+        gravity(args, c)
     else:
         scene(args, c, args.case)
     c.finish()

@@ -2,6 +2,7 @@
 
 import math
 import os
+import re
 import tempfile
 
 import lmptest
@@ -136,6 +137,42 @@ def cyclic(args, c):
             end_off = by_n[(k + 1) * round(period / dt) - 1]
             c.true(f"pass {k}: released before the next ({end_off['fwheel']:.3g} N/m)",
                    end_off["fwheel"] < 0.01 * P)
+    r.cleanup()
+
+
+def haversine(args, c):
+    """Cyclic loading with haversine pulses: within each pass P sin^2(pi tm / pass), else
+    0; the full-load reference is taken at the first pass's peak; the wheel follows the
+    pulse and releases the disk between passes."""
+    P, tp, ppm, dt = 70.0, 0.004, 6000.0, 1.0e-5
+    period = 60.0 / ppm
+    r = lmptest.Run(args, "in.wheel_single", variables={
+        "loading": "cyclic", "extra": f"pass {tp} passes/min {ppm} pulse haversine servo 0.3 1.0", "dt": dt,
+        "steps": 3000, "every": 1}).require_ok()
+    d = rows(r.table("single.dat"))
+    loaded = [row for row in d if row["phase"] > 0]
+    c.true("loading started", len(loaded) > 2900)
+    worst = 0.0
+    for row in loaded:
+        n = round(row["tload"] / dt)
+        k, m = divmod(n, round(period / dt))
+        want = P * math.sin(math.pi * m * dt / tp) ** 2 if m < round(tp / dt) else 0.0
+        worst = max(worst, abs(row["pnow"] - want))
+    c.true(f"applied load = P sin^2(pi tm / pass) in a pass, 0 after (worst {worst:.3g} N/m)", worst < 1e-9 * P)
+    by_n = {round(row["tload"] / dt): row for row in loaded}
+    npp, ntp = round(period / dt), round(tp / dt)
+    for k in range(3):
+        peak = max(by_n[k * npp + m]["fwheel"] for m in range(ntp))
+        c.true(f"pass {k}: the wheel's force peaks near the load ({peak:.4g} of {P} N/m)", abs(peak - P) < 0.05 * P)
+        if k < 2:
+            end_off = by_n[(k + 1) * npp - 1]
+            c.true(f"pass {k}: released before the next ({end_off['fwheel']:.3g} N/m)", end_off["fwheel"] < 0.01 * P)
+    with open(r.path("log.lammps")) as f:
+        log = f.read()
+    c.true("the log names the pulse shape", "cyclic (haversine pulses) loading" in log)
+    m = re.search(r"full load: .*loading time (\S+) s\)", log)
+    c.true("the full-load reference is taken at the first pass's peak, without a warning",
+           m is not None and abs(float(m.group(1)) - 0.5 * tp) <= 1.01 * dt and "WARNING: Fix wheel/track" not in log)
     r.cleanup()
 
 
@@ -463,6 +500,7 @@ CASES = {
     "single_static": single_static,
     "thickness": lambda a, c: single_static(a, c, thickness=0.5),
     "cyclic": cyclic,
+    "haversine": haversine,
     "corner": corner,
     "corner_thickness": lambda a, c: corner(a, c, thickness=0.5),
     "gauge": gauge,

@@ -7,6 +7,8 @@ add_test(NAME tools.plot_displacement COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURR
 set_tests_properties(tools.plot_displacement PROPERTIES LABELS "tools")
 add_test(NAME tools.expected_error COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_expected_error.py)
 set_tests_properties(tools.expected_error PROPERTIES LABELS "tools")
+add_test(NAME tools.study_tables COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_study_tables.py)
+set_tests_properties(tools.study_tables PROPERTIES LABELS "tools")
 
 # tools/dump2vtk.py and tools/render_paraview.py on a real run of our lmp, read back and
 # rendered by Debian's ParaView (pvpython; rendering under an Xvfb: Debian's ParaView
