@@ -80,6 +80,20 @@ def run_record(prefix, stop_rut):
         # the first jump: the largest wall force in the first 10 s of loading
         early = t <= 10.0
         rec["wall_jump"] = float(max((-d["wall_left"][early]).max(), d["wall_right"][early].max()))
+    elif loading == "cyclic":
+        # the rut depth of a cyclic run: under each pass's peak load (between passes the wheel
+        # is lifted); its flow number from that series against the equivalent loading time
+        rec["lateral_left_mm"], rec["lateral_right_mm"] = 1e3 * float(d["lateral_left"][-1]), 1e3 * float(d["lateral_right"][-1])
+        rec["spread_mm"] = rec["lateral_left_mm"] + rec["lateral_right_mm"]
+        rows = cyclic_passes(d)
+        if rows:
+            n = np.array([x[0] for x in rows], float)
+            peak = np.array([x[1] for x in rows])
+            rec["rut_mm"] = float(peak[-1])
+            rec["fn_vertical"] = flow(n * 0.0837, peak)
+            rec["fn_lateral"] = {"rate": None, "francken": None}
+            fn = rec["fn_vertical"]["rate"]
+            rec["broken_at_fn"] = None if fn is None else int(round(at(d["t"], d["broken"], fn / 0.0837 * 60 / 53)))
     else:
         ll, lr = d["lateral_left"], d["lateral_right"]
         rec["lateral_left_mm"], rec["lateral_right_mm"] = 1e3 * float(ll[-1]), 1e3 * float(lr[-1])
@@ -99,6 +113,42 @@ def run_record(prefix, stop_rut):
 def legend(ax, **kw):
     if ax.get_legend_handles_labels()[0]:
         ax.legend(**kw)
+
+
+def cyclic_passes(d, t_pass=0.0837):
+    """Per pass of a cyclic run: the rut depth under the pulse's peak load (the largest in
+    the pass) and the unloaded surface at the pass's start (the smallest in it), in mm.
+    Only complete passes (a row past the pass's end)."""
+    k_of = np.floor(d["passes"] - 1e-9).astype(int)
+    loaded = d["passes"] - np.floor(d["passes"] - 1e-9) < 1.0 - 1e-9    # rows inside a pass
+    out = []
+    for k in range(int(k_of.max()) + 1):
+        m = (k_of == k) & loaded & (d["wheel_contacts"] > 0)
+        if m.sum() < 3 or not np.any((k_of == k) & ~loaded):    # not ended yet
+            continue
+        r = d["rut_contact"][m]
+        out.append((k + 1, 1e3 * float(r.max()), 1e3 * float(r.min())))
+    return out
+
+
+def cyclic_record(cyc, stat, t_pass=0.0837):
+    """A cyclic run against the static run of the same scene and sample: rut depths at the
+    same equivalent static loading time (passes * pass)."""
+    rows = cyclic_passes(cyc[1], t_pass)
+    if not rows or stat is None:
+        return None
+    n, peak, perm = (np.array(x) for x in zip(*rows))
+    st_t, st_r = stat[1]["t"], 1e3 * stat[1]["rut_contact"]
+    ok = n * t_pass <= st_t[-1] + 0.01 * t_pass    # (the twin's last step rounds its time)
+    static = np.interp(n * t_pass, st_t, st_r)
+    last = int(np.nonzero(ok)[0][-1]) if ok.any() else None
+    return {"passes": n.tolist(), "peak_mm": peak.tolist(), "unloaded_mm": perm.tolist(),
+            "static_mm": [float(x) if o else None for x, o in zip(static, ok)],
+            "last_compared_pass": None if last is None else int(n[last]),
+            "peak_over_static": None if last is None or static[last] <= 0 else float(peak[last] / static[last]),
+            "peak_growth_per_pass_mm": float(np.polyfit(n[len(n) // 2:], peak[len(n) // 2:], 1)[0]) if len(n) >= 6 else None,
+            "static_growth_per_pass_mm": float(np.polyfit(n[len(n) // 2:], static[len(n) // 2:], 1)[0])
+            if len(n) >= 6 and ok.all() else None}
 
 
 def fmt(x, f="{:.3g}"):
@@ -307,6 +357,24 @@ def figures(runs, figdir):
     axs[0].set_title("confined: rut depth, 203.3 and 254 mm (seed Figs. 26-27)", fontsize=9)
     axs[1].set_title("confined: wall reactions (seed Fig. 27)", fontsize=9)
     save(fig, "fig27_confined_width.png")
+    # cyclic against static loading on the same sample (the runs that have both)
+    for name, (rec, d) in sorted(runs.items()):
+        if rec["loading"] != "cyclic" or not rec.get("cyclic"):
+            continue
+        cy = rec["cyclic"]
+        fig, ax = plt.subplots(figsize=(7, 4))
+        ax.plot(cy["passes"], cy["peak_mm"], "o-", ms=3, color="C3", label="cyclic: under the pulse's peak")
+        ax.plot(cy["passes"], cy["unloaded_mm"], "s-", ms=3, color="C1", label="cyclic: unloaded, at the pass's start")
+        st = [(n, v) for n, v in zip(cy["passes"], cy["static_mm"]) if v is not None]
+        if st:
+            ax.plot(*zip(*st), "-", color="C0", label="static, at the same equivalent loading time")
+        ax.set_xlabel("passes (equivalent static loading time = passes x 0.0837 s)")
+        ax.set_ylabel("rut depth (mm)")
+        ax.set_title(f"{rec['scene']} {rec['width']} mm, seed {rec['seed']}: cyclic (haversine) against static loading",
+                     fontsize=9)
+        legend(ax, fontsize=8)
+        ax.grid(alpha=0.3)
+        save(fig, f"cyclic_{rec['scene']}_{rec['width']}_s{rec['seed']}.png")
     return made
 
 
@@ -330,16 +398,32 @@ def main(argv=None):
         runs[rec["name"]] = (rec, d)
     if not runs:
         sys.exit(f"study_tables.py: no runs (SCENE_WIDTH_sSEED_LOADING.rut.dat) in {a.dir}")
+    for name, (rec, d) in runs.items():
+        if rec["loading"] == "cyclic":
+            rec["cyclic"] = cyclic_record((rec, d), runs.get(name[: -len("cyclic")] + "static"))
     recs = [runs[k][0] for k in sorted(runs)]
     cmp, spread_md, width_md = comparison(recs)
     figs = figures(runs, a.figures or os.path.join(a.dir, "figures"))
     with open(os.path.join(a.dir, "study.json"), "w") as f:
         json.dump({"mscale": a.mscale, "runs": recs, **cmp}, f, indent=1)
     text = runs_table(recs)
-    with open(os.path.join(a.dir, "runs.md"), "w") as f:
-        f.write(text + "\n")
     with open(os.path.join(a.dir, "comparison.md"), "w") as f:
         f.write("Sample-to-sample spread\n\n" + spread_md + "\n\n203.3 against 254 mm\n\n" + width_md + "\n")
+    cyc_lines = []
+    for r in recs:
+        cy = r.get("cyclic")
+        if cy and cy["last_compared_pass"]:
+            i = cy["passes"].index(cy["last_compared_pass"])
+            cyc_lines.append(f"| {r['name']} | {cy['last_compared_pass']} | {cy['peak_mm'][i]:.3f} | "
+                             f"{cy['unloaded_mm'][i]:.3f} | {cy['static_mm'][i]:.3f} | {cy['peak_over_static']:.2f} | "
+                             f"{fmt(cy['peak_growth_per_pass_mm'] and 1e3 * cy['peak_growth_per_pass_mm'], '{:.2f}')} | "
+                             f"{fmt(cy['static_growth_per_pass_mm'] and 1e3 * cy['static_growth_per_pass_mm'], '{:.2f}')} |")
+    if cyc_lines:
+        text += ("\n\nCyclic against static loading (same sample, same equivalent loading time)\n\n"
+                 "| run | passes | rut under the peak (mm) | unloaded rut (mm) | static rut (mm) | peak / static | "
+                 "growth per pass, cyclic (µm) | static (µm) |\n|---|---|---|---|---|---|---|---|\n" + "\n".join(cyc_lines))
+    with open(os.path.join(a.dir, "runs.md"), "w") as f:
+        f.write(text + "\n")
     print(text)
     print()
     print(spread_md)
