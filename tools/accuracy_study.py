@@ -27,6 +27,7 @@ import time
 import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tools"))
 
 
 def load(path):
@@ -71,7 +72,7 @@ def run(lmp, examples, scene, sample, t_load, mscale, dt, prefix, reuse, rows=40
     return time.time() - t0, load(path)
 
 
-def errors(ref, d, scene):
+def errors(ref, d, scene, loading="static"):
     t = ref["t"]
     rut = np.interp(t, d["t"], d["rut_contact"])
     scale = abs(ref["rut_contact"][-1]) or 1.0
@@ -85,6 +86,16 @@ def errors(ref, d, scene):
     else:
         a, b = ref["lateral_left"][-1] + ref["lateral_right"][-1], d["lateral_left"][-1] + d["lateral_right"][-1]
     out["side"] = float((b - a) / a) if a else 0.0
+    if loading == "cyclic":
+        # cyclic: the rut depth under each pass's peak load (tools/study_tables.py), per pass
+        import study_tables
+        p_ref = {n: pk for n, pk, _ in study_tables.cyclic_passes(ref)}
+        p_run = {n: pk for n, pk, _ in study_tables.cyclic_passes(d)}
+        common = sorted(set(p_ref) & set(p_run))
+        if common:
+            s = abs(p_ref[common[-1]]) or 1.0
+            out["peak_max"] = float(max(abs(p_run[n] - p_ref[n]) for n in common) / s)
+            out["peak_passes"] = len(common)
     return out
 
 
@@ -166,12 +177,18 @@ def main(argv=None):
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     table = []
     for ms, dt, frac, wall, d in results:
-        e = errors(ref, d, a.scene)
+        e = errors(ref, d, a.scene, a.loading)
         table.append({"mscale": ms, "dt": dt, "dt_fraction": frac, "wall": wall, **e})
         fr = f"{frac:g}" if frac is not None else "–"
         lines.append(f"| {ms:g} | {dt:.3g} | {fr} | {wall:.1f} | {results[0][3] / wall:.1f} | "
                      f"{100 * e['rut_max']:.2f} % | {100 * e['rut_max_late']:.2f} % | {100 * e['rut_rms']:.2f} % | "
                      f"{100 * e['rut_end']:+.2f} % | {e['intact']:+d} | {100 * e['side']:+.2f} % |")
+    if any("peak_max" in r for r in table):
+        lines += ["", "Cyclic: the rut depth under each pass's peak load against the reference's, largest "
+                  "difference over the passes (relative to the reference's last peak)", "",
+                  "| density scaling | passes compared | peak rut error max |", "|---|---|---|"]
+        lines += [f"| {r['mscale']:g} | {r.get('peak_passes', 0)} | "
+                  f"{100 * r['peak_max']:.2f} % |" if "peak_max" in r else f"| {r['mscale']:g} | 0 | – |" for r in table]
     text = "\n".join(lines)
     print(text)
     with open(a.out + ".md", "w") as f:

@@ -5,6 +5,7 @@ written by tools/accuracy_study.py).  examples/common/wheel_tracking.in calls it
 end of every run:
 
   expected_error.py --scene confined --mscale 1e4 --dt 1.8e-4 --critical 3.7e-4 [--time 600]
+                    [--loading cyclic]
 
 --critical is the packing's guaranteed-stable time step at the run's density scaling
 (pair gran/vepd, compute pair gran/vepd [1]).  The settings match a studied run when the
@@ -52,7 +53,9 @@ def main(argv=None):
     p.add_argument("--dt", type=float, required=True)
     p.add_argument("--critical", type=float, required=True)
     p.add_argument("--time", type=float, default=None, help="the run's loading time (s)")
-    p.add_argument("--study", default=None, help="default: tools/accuracy/<scene>.json")
+    p.add_argument("--loading", default="static", choices=("static", "cyclic"))
+    p.add_argument("--study", default=None,
+                   help="default: tools/accuracy/<scene>.json, cyclic: tools/accuracy/<scene>_cyclic.json")
     p.add_argument("--out", default=None,
                    help="also write the line to this file as a LAMMPS print command (the deck includes it, "
                         "so that the line reaches the log)")
@@ -66,14 +69,15 @@ def main(argv=None):
 
 
 def report(a):
-    path = a.study or os.path.join(HERE, "accuracy", f"{a.scene}.json")
+    cyclic = getattr(a, "loading", "static") == "cyclic"
+    path = a.study or os.path.join(HERE, "accuracy", f"{a.scene}{'_cyclic' if cyclic else ''}.json")
     head = f"expected error (docs/accuracy.md): density scaling {a.mscale:g}, dt {a.dt:.4g} s"
     if not (a.critical > 0):
         return f"{head}: no critical estimate from pair gran/vepd (dt/check none?): no estimate"
     frac = a.dt / a.critical
     head += f" = {frac:.3g} x the critical estimate {a.critical:.4g} s"
     if not os.path.exists(path):
-        return f"{head}: no study for scene {a.scene} ({path}): no estimate"
+        return f"{head}: no study for scene {a.scene}{' with cyclic loading' if cyclic else ''} ({path}): no estimate"
     with open(path) as f:
         study = json.load(f)
     where = f"{study['scene']}, {study['sample']}, {study['time']:g} s of loading"
@@ -83,6 +87,11 @@ def report(a):
     if row is study["runs"][0]:
         return (f"{head}: the study's reference settings ({where}); its error is that of the model, "
                 f"not of these numerics")
+    if cyclic:
+        if "peak_max" not in row:
+            return f"{head}: the cyclic study has no per-pass error for these settings ({where}): no estimate"
+        return (f"{head}: rut depth under the passes' peak load within {100 * row['peak_max']:.2g} % of the "
+                f"reference run over {row.get('peak_passes', 0)} passes ({how}; study: {where}, cyclic)")
     line = (f"{head}: rut depth within {100 * row['rut_max']:.2g} % of the reference run over the loading "
             f"({100 * row['rut_max_late']:.2g} % after the first 10 %, {100 * row['rut_rms']:.2g} % RMS, "
             f"{100 * row['rut_end']:+.2g} % at the end), intact bonds {row['intact']:+d} "

@@ -63,4 +63,23 @@ with tempfile.TemporaryDirectory() as d:
     check("--out writes the line as a LAMMPS print", open(out).read().strip() == f'print "{o.strip()}"')
     o = run(1e4, 0.5, crit=0)
     check("no critical estimate: says so", "no estimate" in o)
+    # cyclic loading: the per-pass peak error of a cyclic study
+    cyc = dict(study, runs=[dict(row(1, 0.5, 0.0), peak_max=0.0, peak_passes=5),
+                            dict(row(10, 0.5, 0.7), peak_max=0.003, peak_passes=5), row(100, 0.5, 0.9)])
+    cpath = os.path.join(d, "confined_cyclic.json")
+    with open(cpath, "w") as f:
+        json.dump(cyc, f)
+
+    def run_cyclic(ms, study_path):
+        r = subprocess.run([sys.executable, TOOL, "--scene", "confined", "--loading", "cyclic", "--study", study_path,
+                            "--mscale", str(ms), "--dt", "0.5", "--critical", "1"], capture_output=True, text=True)
+        check(f"cyclic: exit 0 ({r.stderr.strip()})", r.returncode == 0)
+        return r.stdout
+    o = run_cyclic(10, cpath)
+    check(f"cyclic: the per-pass peak error, not the static one ({o.strip()[-160:]})",
+          "under the passes' peak load within 0.3 % of the reference run over 5 passes" in o and "within 70" not in o)
+    o = run_cyclic(100, cpath)
+    check("cyclic: a studied run without a per-pass error: no estimate", "no estimate" in o)
+    o = run_cyclic(10, os.path.join(d, "missing_cyclic.json"))
+    check("cyclic: no cyclic study: says so", "no study for scene confined with cyclic loading" in o)
 check.finish()
