@@ -27,6 +27,7 @@
 #include "fix_wheel_track.h"
 
 #include "lmp_parameters.h"
+#include "mpi_extreme.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -757,10 +758,8 @@ void FixWheelTrack::contacts(bool update_history)
   const double wx0 = rects[WHEEL].x0, wx1 = rects[WHEEL].x1;
 
   double local[S_COUNT] = {};
-  struct {
-    double depth;    // deepest overlap / radius of a centre inside a surface
-    int who;         // 4 tag + surface
-  } inside{0.0, 0}, worst;
+  // the deepest overlap / radius of a centre inside a surface: the atom and the surface
+  asphalt_dem::Extreme inside{0.0, 0, 0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double R = radius[i];
@@ -781,7 +780,7 @@ void FixWheelTrack::contacts(bool update_history)
       }
       if (overlap >= R) {
         local[S_INSIDE] += 1.0;
-        if (overlap / R > inside.depth) inside = {overlap / R, 4 * (int) atom->tag[i] + s};
+        if (overlap / R > inside.value) inside = {overlap / R, atom->tag[i], s};
       }
       const double t[2] = {-n[1], n[0]};
       // tangential velocity of the particle's contact point relative to the surface
@@ -820,13 +819,13 @@ void FixWheelTrack::contacts(bool update_history)
   // a centre inside a surface has passed through it: the nearest face may now be the far
   // one, and the particle would be pushed out of the mould
   if (sums[S_INSIDE] > 0.0) {
-    MPI_Allreduce(&inside, &worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+    const asphalt_dem::Extreme worst = asphalt_dem::reduce_extreme(world, inside, true);
     const char *names[NSURF] = {"the bottom plate", "the left wall", "the right wall", "the wheel"};
     error->all(FLERR,
                "Fix wheel/track: particle {} has passed through {} (its centre is inside it, overlap {:.4g} "
                "radii) at step {}: the contact cannot hold it; lower the load or the time step, or stiffen "
                "the rig (E of the parameter file's wall blocks)",
-               worst.who / 4, names[worst.who % 4], worst.depth, update->ntimestep);
+               worst.tag, names[worst.label], worst.value, update->ntimestep);
   }
 }
 

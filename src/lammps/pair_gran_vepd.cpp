@@ -1,6 +1,7 @@
 /* asphalt-dem: pair_style gran/vepd.  See pair_gran_vepd.h. */
 
 #include "pair_gran_vepd.h"
+#include "mpi_extreme.h"
 
 #include "lmp_parameters.h"
 
@@ -664,15 +665,18 @@ void PairGranVepd::check_packing_timestep(bool first)
   }
   struct {
     double dt;
-    int tag;
+    tagint tag;
   } in[2] = {{std::numeric_limits<double>::max(), 0}, {std::numeric_limits<double>::max(), 0}}, out[2];
   for (int i = 0; i < nlocal; i++) {
     double ds, du;
     vepd::ParticleStiffness::bounds(&ksum[(size_t) i * NA], rmass[i], radius[i], cin, ds, du);
-    if (ds < in[0].dt) in[0] = {ds, (int) atom->tag[i]};
-    if (du < in[1].dt) in[1] = {du, (int) atom->tag[i]};
+    if (ds < in[0].dt) in[0] = {ds, atom->tag[i]};
+    if (du < in[1].dt) in[1] = {du, atom->tag[i]};
   }
-  MPI_Allreduce(in, out, 2, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  for (int b = 0; b < 2; b++) {
+    const asphalt_dem::Extreme e = asphalt_dem::reduce_extreme(world, {in[b].dt, in[b].tag, 0}, false);
+    out[b] = {e.value, e.tag};
+  }
   // an overlap of the linear law is a force locked in from the start (a packing that was
   // not settled, radii changed after the packing): above 5 % of the radius, say so
   MPI_Allreduce(&lin_overlap[0], &lin_overlap[1], 1, MPI_DOUBLE, MPI_MAX, world);
