@@ -4,7 +4,7 @@
 #   tools/reproduce_study.sh [--out DIR] [--mscale 1e4] [--jobs 2] [--loading static|cyclic|both]
 #                            [--time 600] [--cyclic-passes 40] [--cyclic-mscale 100]
 #                            [--cyclic-scenes unconfined] [--cyclic-every 100] [--only PATTERN]
-#                            [--post-only] [--quick]
+#                            [--post-only] [--quick] [--lmp PATH (no set-up: that lmp)]
 # Static runs (DIR): confined and unconfined x 203.3 mm and 254 mm x random samples 1 and
 # 2, --time s of loading (the equivalent static loading time of seed Fig. 7). The
 # unconfined runs stop at a rut depth of 20 mm (-var stop_rut 0.02, checked at every output).
@@ -26,7 +26,7 @@ cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 PY=/usr/bin/python3
 OUT=study MSCALE=1e4 JOBS=2 LOADING=static TIME=600 QUICK=0 EVERY=2000 FRAMES=12
-CPASSES=40 CMSCALE=100 CEVERY=100 CSCENES=unconfined ONLY="*" POST=0
+CPASSES=40 CMSCALE=100 CEVERY=100 CSCENES=unconfined ONLY="*" POST=0 LMP=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) OUT=$2; shift 2 ;;
@@ -41,13 +41,15 @@ while [ $# -gt 0 ]; do
     --only) ONLY=$2; shift 2 ;;
     --post-only) POST=1; shift ;;
     --quick) QUICK=1; shift ;;
+    --lmp) LMP=$2; shift 2 ;;
     *) echo "reproduce_study.sh: unknown option $1 (see the header of $0)" >&2; exit 2 ;;
   esac
 done
 case "$LOADING" in static|cyclic|both) ;;
   *) echo "reproduce_study.sh: --loading must be static, cyclic or both" >&2; exit 2 ;; esac
-tools/setup.sh > /dev/null
-LMP=$ROOT/build/lmp
+# --lmp: use that lmp as it is (tests); else set up and build first
+if [ -z "$LMP" ]; then tools/setup.sh > /dev/null; LMP=$ROOT/build/lmp; fi
+LMP=$(cd "$(dirname "$LMP")" && pwd)/$(basename "$LMP")
 mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
 
@@ -117,7 +119,17 @@ for f in "$OUT"/*.rut.dat "$OUT"/cyclic/*.rut.dat; do
   p=${f%.rut.dat}
   $PY tools/plot_rutting.py "$p" --title "$(basename "$p")" > "$p.summary.txt"
   if [ -s "$p.atoms.dump" ]; then
+    # the displacement field and the force network at the end and at frame 3 (150 s of
+    # loading with 12 frames over 600 s; seed Figs. 11-12, 17-18), the force statistics
+    # at the end (Figs. 13-14, 19-20)
     $PY tools/plot_displacement.py "$p.atoms.dump" --title "$(basename "$p"): displacement" >> "$p.summary.txt"
+    $PY tools/plot_force_chains.py "$p" --title "$(basename "$p")" >> "$p.summary.txt"
+    if [ "$(grep -c 'ITEM: TIMESTEP' "$p.atoms.dump")" -gt 4 ]; then
+      $PY tools/plot_displacement.py "$p.atoms.dump" --frame 3 --png "$p.displacement_f3.png" \
+        --title "$(basename "$p"): displacement, frame 3" >> "$p.summary.txt"
+      $PY tools/plot_force_chains.py "$p" --frame 3 --png "$p.chains_f3.png" --title "$(basename "$p"), frame 3" \
+        >> "$p.summary.txt"
+    fi
     $PY tools/plot_contacts.py "$p.bonds.dump" >> "$p.summary.txt"
   fi
 done

@@ -9,7 +9,7 @@ Writes DIR/study.json (every number below), DIR/runs.md (one row per run: loadin
 reached, rut depth, bonds, wall forces or lateral deformation, flow numbers, the bonds
 broken at the flow number, wall time), DIR/comparison.md (sample-to-sample spread per
 scene, 203.3 against 254 mm: time to 20 mm, rut depth and wall-force ratio) and the
-figures of the seed that compare runs (Figs. 8, 15-16, 21-25, 27) as PNGs."""
+figures of the seed that compare runs (Figs. 8, 15-16, 21-27) as PNGs."""
 
 import argparse
 import glob
@@ -327,36 +327,48 @@ def figures(runs, figdir):
     ax.grid(alpha=0.3)
     save(fig, "fig24_walls_203.png")
     # Figs. 25-27: 203.3 against 254 mm
+    fig, axs = plt.subplots(1, 2, figsize=(10, 3.8))
+    for ax, scene in zip(axs, ("unconfined", "confined")):
+        for width, col in (("203", "C0"), ("254", "C3")):
+            for seed in (1, 2):
+                r = get(scene, width, seed)
+                if r:
+                    ax.plot(r[1]["t"], 1e3 * r[1]["rut_contact"], styles[seed], color=col, label=f"{width} mm, seed {seed}")
+        ax.set_xlabel("equivalent static loading time (s)")
+        ax.set_ylabel("rut depth (mm)")
+        ax.set_title(f"{scene}: 203.3 against 254 mm (seed Fig. 25)", fontsize=9)
+        legend(ax, fontsize=7)
+        ax.grid(alpha=0.3)
+    save(fig, "fig25_width_rut.png")
     fig, ax = plt.subplots(figsize=(7, 4))
     for width, col in (("203", "C0"), ("254", "C3")):
         for seed in (1, 2):
             r = get("unconfined", width, seed)
             if r:
-                ax.plot(r[1]["t"], 1e3 * r[1]["rut_contact"], styles[seed], color=col, label=f"{width} mm, seed {seed}")
+                d = r[1]
+                ax.plot(d["t"], 1e3 * d["rut_contact"], styles[seed], color=col, lw=0.8, label=f"vertical, {width} mm, seed {seed}")
+                ax.plot(d["t"], 1e3 * (d["lateral_left"] + d["lateral_right"]), styles[seed], color=col, lw=2,
+                        alpha=0.5, label=f"widening, {width} mm, seed {seed}")
     ax.set_xlabel("equivalent static loading time (s)")
-    ax.set_ylabel("rut depth (mm)")
-    ax.set_title("unconfined: 203.3 against 254 mm (seed Fig. 25)")
-    legend(ax, fontsize=8)
+    ax.set_ylabel("deformation (mm)")
+    ax.set_title("unconfined: vertical and horizontal deformation, 203.3 and 254 mm (seed Fig. 26)", fontsize=9)
+    legend(ax, fontsize=7)
     ax.grid(alpha=0.3)
-    save(fig, "fig25_unconfined_width.png")
-    fig, axs = plt.subplots(1, 2, figsize=(10, 3.8))
+    save(fig, "fig26_width_lateral.png")
+    fig, ax = plt.subplots(figsize=(7, 4))
     for width, col in (("203", "C0"), ("254", "C3")):
         for seed in (1, 2):
             r = get("confined", width, seed)
             if r:
                 d = r[1]
-                axs[0].plot(d["t"], 1e3 * d["rut_contact"], styles[seed], color=col, label=f"{width} mm, seed {seed}")
-                axs[1].plot(d["t"], 0.5 * (d["wall_right"] - d["wall_left"]), styles[seed], color=col,
-                            label=f"{width} mm, seed {seed}")
-    axs[0].set_ylabel("rut depth (mm)")
-    axs[1].set_ylabel("mean wall reaction (N/m)")
-    for ax in axs:
-        ax.set_xlabel("equivalent static loading time (s)")
-        ax.grid(alpha=0.3)
-        legend(ax, fontsize=7)
-    axs[0].set_title("confined: rut depth, 203.3 and 254 mm (seed Figs. 26-27)", fontsize=9)
-    axs[1].set_title("confined: wall reactions (seed Fig. 27)", fontsize=9)
-    save(fig, "fig27_confined_width.png")
+                ax.plot(d["t"], 0.5 * (d["wall_right"] - d["wall_left"]), styles[seed], color=col,
+                        label=f"{width} mm, seed {seed}")
+    ax.set_xlabel("equivalent static loading time (s)")
+    ax.set_ylabel("mean outward wall reaction (N/m)")
+    ax.set_title("confined: wall reactions, 203.3 and 254 mm (seed Fig. 27)", fontsize=9)
+    legend(ax, fontsize=7)
+    ax.grid(alpha=0.3)
+    save(fig, "fig27_width_walls.png")
     # cyclic against static loading on the same sample (the runs that have both)
     for name, (rec, d) in sorted(runs.items()):
         if rec["loading"] != "cyclic" or not rec.get("cyclic"):

@@ -9,6 +9,8 @@ add_test(NAME tools.expected_error COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT
 set_tests_properties(tools.expected_error PROPERTIES LABELS "tools")
 add_test(NAME tools.study_tables COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_study_tables.py)
 set_tests_properties(tools.study_tables PROPERTIES LABELS "tools")
+add_test(NAME tools.plot_force_chains COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_force_chains.py)
+set_tests_properties(tools.plot_force_chains PROPERTIES LABELS "tools")
 
 # tools/dump2vtk.py and tools/render_paraview.py on a real run of our lmp, read back and
 # rendered by Debian's ParaView (pvpython; rendering under an Xvfb: Debian's ParaView
@@ -22,6 +24,8 @@ if(ASPHALT_DEM_WITH_LAMMPS)
   if(NOT XVFB_EXECUTABLE)
     set(XVFB_EXECUTABLE Xvfb)
   endif()
+  add_test(NAME tools.reproduce_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_quick.sh $<TARGET_FILE:lmp>)
+  set_tests_properties(tools.reproduce_quick PROPERTIES LABELS "tools" TIMEOUT 600)
   foreach(case convert render)
     add_test(NAME tools.dump2vtk.${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_dump2vtk.py ${case}

@@ -111,7 +111,7 @@ for width, scale in (("203", 1.0), ("254", 1.25)):
 w = st["width"]["unconfined_t_end"]
 check(f"time to 20 mm: 254 / 203.3 = about 1.25 ({w['ratio']:.4f})", abs(w["ratio"] - 1.25) < 0.01)
 for fig in ("fig08_rut_203", "fig15_bonds_unconfined", "fig16_22_damage", "fig21_bonds_confined",
-            "fig23_lateral", "fig24_walls_203", "fig25_unconfined_width", "fig27_confined_width"):
+            "fig23_lateral", "fig24_walls_203", "fig25_width_rut", "fig26_width_lateral", "fig27_width_walls"):
     p = os.path.join(work, "figures", fig + ".png")
     check(f"{fig}.png written", os.path.exists(p) and os.path.getsize(p) > 10000)
 md = open(os.path.join(work, "runs.md")).read()

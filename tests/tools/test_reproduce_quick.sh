@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# tools/reproduce_study.sh --quick --loading both with the built lmp: the plumbing of the
+# study (samples, static and cyclic runs, per-run figures, the tables), then a rerun that
+# keeps the finished runs.
+set -u
+LMP=$1
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+OUT=$(mktemp -d /tmp/asphalt-reproduce-XXXXXX)
+fail=0 pass=0
+check() { if eval "$2"; then pass=$((pass + 1)); else echo "FAIL: $1"; fail=$((fail + 1)); fi; }
+"$ROOT/tools/reproduce_study.sh" --quick --loading both --lmp "$LMP" --out "$OUT" > "$OUT/first.txt" 2>&1
+check "the first pass runs (see $OUT/first.txt)" "[ $? = 0 ]"
+check "4 runs were made" "grep -q 'reproduce_study: 4 runs' '$OUT/first.txt'"
+for r in confined_60x25_s1_static unconfined_60x25_s1_static; do
+  check "$r finished" "grep -q 'wheel-tracking run done' '$OUT/$r.log'"
+  check "$r: rut, displacement and force-network figures" \
+    "[ -s '$OUT/$r.rut.png' ] && [ -s '$OUT/$r.atoms.displacement.png' ] && [ -s '$OUT/$r.chains.png' ]"
+  check "$r: wall time recorded" "[ -s '$OUT/$r.wall' ]"
+done
+for r in unconfined_60x25_s1_cyclic unconfined_60x25_s1_static; do
+  check "cyclic/$r finished" "grep -q 'wheel-tracking run done' '$OUT/cyclic/$r.log'"
+done
+check "the cyclic run has haversine passes and gravity" \
+  "grep -q 'cyclic (haversine pulses)' '$OUT/cyclic/unconfined_60x25_s1_cyclic.log' && grep -q '^fix grav all gravity 0' '$OUT/cyclic/unconfined_60x25_s1_cyclic.log'"
+check "the study's tables" "[ -s '$OUT/study.json' ] && [ -s '$OUT/runs.md' ] && [ -s '$OUT/cyclic/study.json' ]"
+check "the cyclic comparison table" "grep -q 'Cyclic against static loading' '$OUT/cyclic/runs.md'"
+"$ROOT/tools/reproduce_study.sh" --quick --loading both --lmp "$LMP" --out "$OUT" > "$OUT/second.txt" 2>&1
+check "a rerun keeps the finished runs" "grep -q 'reproduce_study: 0 runs' '$OUT/second.txt'"
+echo "tools.reproduce_quick: $pass passed, $fail failed"
+[ $fail = 0 ] && rm -rf "$OUT"
+[ $fail = 0 ]
