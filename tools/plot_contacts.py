@@ -4,7 +4,7 @@
 D_ep): the seed's Figs. 13-14 and 19-20 as numbers and a PNG.
   plot_contacts.py PREFIX.bonds.dump [--frame -1] [--categories aggregate-aggregate,aggregate-mastic,mastic-mastic]
 Per contact category: contacts, bonded, tension/compression counts, mean and largest
-normal and shear force; a histogram of |normal force| per category and tension vs
+normal and shear force, the mean D_ve and D_ep of the bonded ones; a histogram of |normal force| per category and tension vs
 compression.  The category names default to the order of pair_coeff * * AC10.vepd
 aggregate mastic (the log of pair gran/vepd names them)."""
 
@@ -48,6 +48,10 @@ def statistics(rows, names):
             "max_abs_fn": float(np.max(np.abs(fn))) if len(r) else 0.0,
             "mean_fs": float(np.mean(fs)) if len(r) else 0.0,
             "max_fs": float(np.max(fs)) if len(r) else 0.0})
+        # damage of the bonded contacts (Figs. 16, 22: how much each mechanism damages)
+        b = r[r[:, 3] == 1] if len(r) and r.shape[1] >= 8 else np.zeros((0, 8))
+        stats[-1]["mean_dve"] = float(np.mean(b[:, 6])) if len(b) else 0.0
+        stats[-1]["mean_dep"] = float(np.mean(b[:, 7])) if len(b) else 0.0
     return stats
 
 
@@ -70,10 +74,12 @@ def main(argv=None):
     st = statistics(rows, names)
     print(f"contacts at step {step} ({a.dump}):")
     print(f"{'category':>22} {'contacts':>8} {'bonded':>7} {'compr.':>7} {'tension':>7} "
-          f"{'mean|Fn| N/m':>13} {'max|Fn| N/m':>12} {'mean Fs N/m':>12} {'max Fs N/m':>11}")
+          f"{'mean|Fn| N/m':>13} {'max|Fn| N/m':>12} {'mean Fs N/m':>12} {'max Fs N/m':>11} "
+          f"{'mean D_ve':>10} {'mean D_ep':>10}")
     for s in st:
         print(f"{s['category']:>22} {s['contacts']:8d} {s['bonded']:7d} {s['compression']:7d} {s['tension']:7d} "
-              f"{s['mean_abs_fn']:13.4g} {s['max_abs_fn']:12.4g} {s['mean_fs']:12.4g} {s['max_fs']:11.4g}")
+              f"{s['mean_abs_fn']:13.4g} {s['max_abs_fn']:12.4g} {s['mean_fs']:12.4g} {s['max_fs']:11.4g} "
+              f"{s['mean_dve']:10.4g} {s['mean_dep']:10.4g}")
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

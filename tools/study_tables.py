@@ -77,6 +77,9 @@ def run_record(prefix, stop_rut):
         # outward reactions (fix wheel/track gives x components: the left one < 0 when pushed)
         rec["wall_left"], rec["wall_right"] = -float(d["wall_left"][-1]), float(d["wall_right"][-1])
         rec["wall_mean"] = 0.5 * (rec["wall_left"] + rec["wall_right"])
+        # the wall reactions fluctuate: their mean over the second half of the loading too
+        late = t >= 0.5 * t[-1]
+        rec["wall_mean_late"] = float(np.mean(0.5 * (d["wall_right"][late] - d["wall_left"][late])))
         # the first jump: the largest wall force in the first 10 s of loading
         early = t <= 10.0
         rec["wall_jump"] = float(max((-d["wall_left"][early]).max(), d["wall_right"][early].max()))
@@ -192,7 +195,8 @@ def comparison(recs):
                 continue
             qs = [("rut depth at the end (mm)", "rut_mm"), ("bonds broken at the end", "broken")]
             if scene == "confined":
-                qs += [("mean wall force at the end (N/m)", "wall_mean")]
+                qs += [("mean wall force at the end (N/m)", "wall_mean"),
+                       ("mean wall force over the second half (N/m)", "wall_mean_late")]
             else:
                 qs += [("loading time to 20 mm (s)", "t_end")]
                 pair_fn = [p["fn_vertical"]["rate"] for p in pair]
@@ -207,6 +211,7 @@ def comparison(recs):
                              f"{fmt(s and s['range_rel'], '{:.0%}')} |")
     wl = ["| scene | quantity | 203.3 mm (mean of the seeds) | 254 mm | 254 / 203.3 |", "|---|---|---|---|---|"]
     for scene, qs in (("confined", [("rut depth at the end (mm)", "rut_mm"), ("mean wall force at the end (N/m)", "wall_mean"),
+                                    ("mean wall force over the second half (N/m)", "wall_mean_late"),
                                     ("bonds broken at the end", "broken")]),
                       ("unconfined", [("loading time to 20 mm (s)", "t_end"), ("bonds broken at 20 mm", "broken")])):
         for label, key in qs:

@@ -36,6 +36,9 @@ with tempfile.TemporaryDirectory() as d:
         check("compression/tension", (aa[3], aa[4], am[3], am[4], mm[3], mm[4]) == ("2", "0", "1", "1", "1", "2"))
         check("largest |Fn| of mastic-mastic", float(mm[6]) == 3.0)
         check("mean |Fn| of aggregate-aggregate", abs(float(aa[5]) - 40.0) < 1e-9)
+        # bonded only: aggregate-mastic D_ve (0.1, 0) and D_ep (0.2, 0); mastic-mastic D_ep (0.5, 0)
+        check(f"mean D_ve, D_ep of the bonded contacts ({am[9:11]}, {mm[9:11]})",
+              (float(am[9]), float(am[10]), float(mm[9]), float(mm[10])) == (0.05, 0.1, 0.0, 0.25))
     check("last frame used", "step 1000" in out.stdout)
     check("png written", os.path.exists(os.path.join(d, "x.bonds.forces.png")))
 check.finish()

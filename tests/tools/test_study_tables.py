@@ -83,6 +83,9 @@ check(f"walls as outward reactions: 80 / 100 N/m ({c1['wall_left']}, {c1['wall_r
       abs(c1["wall_left"] - 80.0) < 1e-9 and abs(c1["wall_right"] - 100.0) < 1e-9)
 check(f"rut at 300 s interpolated: 2.5 mm ({c1.get('rut_mm_300')})", abs(c1.get("rut_mm_300", 0) - 2.5) < 1e-9)
 check("wall time from PREFIX.wall", c1["wall_s"] == 1801)
+# walls grow linearly: the mean over t >= 300 s of 90 t/600 is 90 * 0.75
+check(f"mean wall force over the second half: 67.5 N/m ({c1['wall_mean_late']:.6g})",
+      abs(c1["wall_mean_late"] - 67.5) < 1e-9)
 ratio = st["width"]["confined_wall_mean"]["ratio"]
 # mean wall force: 203: (90, 180) -> 135; 254: (50, 100) -> 75
 check(f"wall-force ratio 254 / 203.3 = 75/135 ({ratio:.5f})", abs(ratio - 75.0 / 135.0) < 1e-9)
