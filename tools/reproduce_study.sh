@@ -3,7 +3,7 @@
 # figures, flow numbers and tables of the study, into one folder.
 #   tools/reproduce_study.sh [--out DIR] [--mscale 1e4] [--jobs 2] [--loading static|cyclic|both]
 #                            [--time 600] [--cyclic-passes 40] [--cyclic-mscale 100]
-#                            [--cyclic-scenes unconfined] [--cyclic-every 100] [--only PATTERN]
+#                            [--cyclic-scenes "unconfined confined"] [--cyclic-every 100] [--only PATTERN]
 #                            [--post-only] [--quick] [--lmp PATH (no set-up: that lmp)]
 # Static runs (DIR): confined and unconfined x 203.3 mm and 254 mm x random samples 1 and
 # 2, --time s of loading (the equivalent static loading time of seed Fig. 7). The
@@ -26,7 +26,7 @@ cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 PY=/usr/bin/python3
 OUT=study MSCALE=1e4 JOBS=2 LOADING=static TIME=600 QUICK=0 EVERY=2000 FRAMES=12
-CPASSES=40 CMSCALE=100 CEVERY=100 CSCENES=unconfined ONLY="*" POST=0 LMP=""
+CPASSES=40 CMSCALE=100 CEVERY=100 CSCENES="unconfined confined" ONLY="*" POST=0 LMP=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) OUT=$2; shift 2 ;;

@@ -10,14 +10,14 @@ fail=0 pass=0
 check() { if eval "$2"; then pass=$((pass + 1)); else echo "FAIL: $1"; fail=$((fail + 1)); fi; }
 "$ROOT/tools/reproduce_study.sh" --quick --loading both --lmp "$LMP" --out "$OUT" > "$OUT/first.txt" 2>&1
 check "the first pass runs (see $OUT/first.txt)" "[ $? = 0 ]"
-check "4 runs were made" "grep -q 'reproduce_study: 4 runs' '$OUT/first.txt'"
+check "6 runs were made" "grep -q 'reproduce_study: 6 runs' '$OUT/first.txt'"
 for r in confined_60x25_s1_static unconfined_60x25_s1_static; do
   check "$r finished" "grep -q 'wheel-tracking run done' '$OUT/$r.log'"
   check "$r: rut, displacement and force-network figures" \
     "[ -s '$OUT/$r.rut.png' ] && [ -s '$OUT/$r.atoms.displacement.png' ] && [ -s '$OUT/$r.chains.png' ]"
   check "$r: wall time recorded" "[ -s '$OUT/$r.wall' ]"
 done
-for r in unconfined_60x25_s1_cyclic unconfined_60x25_s1_static; do
+for r in unconfined_60x25_s1_cyclic unconfined_60x25_s1_static confined_60x25_s1_cyclic confined_60x25_s1_static; do
   check "cyclic/$r finished" "grep -q 'wheel-tracking run done' '$OUT/cyclic/$r.log'"
 done
 check "the cyclic run has haversine passes and gravity" \
