@@ -6,7 +6,8 @@
 #      decks' default numerics (density scaling 1000, dt = 0.5 x the critical estimate)
 #   3. tools/plot_rutting.py: summary (rut depth, bonds, wall forces, wall time) + PNGs;
 #      tools/plot_displacement.py: the displacement field (seed Figs. 11, 17);
-#      tools/plot_contacts.py: contact forces per category (Figs. 13-14)
+#      tools/plot_contacts.py: contact forces per category (Figs. 13-14);
+#      tools/plot_force_chains.py: the contact-force network (Figs. 12, 18)
 # The full-size scenes: examples/README.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,3 +27,4 @@ echo "main: lmp -in examples/confined/in.confined ran in $(( $(date +%s) - start
 /usr/bin/python3 tools/plot_rutting.py "$OUT/demo" --title "confined demo (60 x 25 mm AC10 sample)"
 /usr/bin/python3 tools/plot_displacement.py "$OUT/demo.atoms.dump" --title "confined demo: displacement after 2 s"
 /usr/bin/python3 tools/plot_contacts.py "$OUT/demo.bonds.dump"
+/usr/bin/python3 tools/plot_force_chains.py "$OUT/demo" --title "confined demo"
