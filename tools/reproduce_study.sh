@@ -10,7 +10,7 @@
 # unconfined runs stop at a rut depth of 20 mm (-var stop_rut 0.02, checked at every output).
 # Cyclic runs (DIR/cyclic; beyond the seed): haversine passes, 0.0837 s every 60/53 s, on
 # the 203.3 mm sample 1, for --cyclic-passes passes, each with a static twin over the same
-# equivalent loading time at the same density scaling. Cyclic loading needs a density
+# equivalent loading time at the same density scaling and gravity. Cyclic loading needs a density
 # scaling of 100 or less (docs/results.md: a pulse lasts 84 ms, and scaling slows the
 # sample's bounce on the plate by its square root).
 # --only runs the runs whose name (e.g. confined_254_s1_static) matches the glob PATTERN.
@@ -57,7 +57,9 @@ if [ $QUICK = 1 ]; then SAMPLES="60x25:0.06:0.025:1"; CSAMPLES=$SAMPLES; TIME=2;
   FRAMES=2; CMSCALE=1000; CEVERY=20; else
   SAMPLES="254:0.254:0.05:1 254:0.254:0.05:2 203:0.2033:0.05:1 203:0.2033:0.05:2"; CSAMPLES="203:0.2033:0.05:1"; fi
 CTIME=$($PY -c "print(repr($CPASSES * 60 / 53))")        # test time of the cyclic runs (s)
-CSTATIC=$($PY -c "print(repr($CPASSES * 0.0837))")      # their equivalent static loading time
+# their static twins: the same equivalent static loading time, plus a pass (the loading
+# clock starts at the first contact), with the cyclic runs' gravity
+CSTATIC=$($PY -c "print(repr(($CPASSES + 1) * 0.0837))")
 mkdir -p "$OUT/cyclic"
 
 if [ $POST = 0 ]; then
@@ -101,7 +103,7 @@ if [ $POST = 0 ]; then
       for s in $CSAMPLES; do
         IFS=: read -r name w h seed <<< "$s"
         add_run "$OUT/cyclic" $scene "$name" "$seed" cyclic "$CTIME" "$CMSCALE" -var every "$CEVERY"
-        add_run "$OUT/cyclic" $scene "$name" "$seed" static "$CSTATIC" "$CMSCALE" -var every "$CEVERY"
+        add_run "$OUT/cyclic" $scene "$name" "$seed" static "$CSTATIC" "$CMSCALE" -var every "$CEVERY" -var gravity 9.81
       done
     done
   fi

@@ -83,20 +83,6 @@ def run_record(prefix, stop_rut):
         # the first jump: the largest wall force in the first 10 s of loading
         early = t <= 10.0
         rec["wall_jump"] = float(max((-d["wall_left"][early]).max(), d["wall_right"][early].max()))
-    elif loading == "cyclic":
-        # the rut depth of a cyclic run: under each pass's peak load (between passes the wheel
-        # is lifted); its flow number from that series against the equivalent loading time
-        rec["lateral_left_mm"], rec["lateral_right_mm"] = 1e3 * float(d["lateral_left"][-1]), 1e3 * float(d["lateral_right"][-1])
-        rec["spread_mm"] = rec["lateral_left_mm"] + rec["lateral_right_mm"]
-        rows = cyclic_passes(d)
-        if rows:
-            n = np.array([x[0] for x in rows], float)
-            peak = np.array([x[1] for x in rows])
-            rec["rut_mm"] = float(peak[-1])
-            rec["fn_vertical"] = flow(n * 0.0837, peak)
-            rec["fn_lateral"] = {"rate": None, "francken": None}
-            fn = rec["fn_vertical"]["rate"]
-            rec["broken_at_fn"] = None if fn is None else int(round(at(d["t"], d["broken"], fn / 0.0837 * 60 / 53)))
     else:
         ll, lr = d["lateral_left"], d["lateral_right"]
         rec["lateral_left_mm"], rec["lateral_right_mm"] = 1e3 * float(ll[-1]), 1e3 * float(lr[-1])
@@ -110,6 +96,18 @@ def run_record(prefix, stop_rut):
         rec["broken_at_fn"] = None if fn is None else int(round(at(t, d["broken"], fn)))
         fnf = rec["fn_vertical"]["francken"]
         rec["broken_at_fn_francken"] = None if fnf is None else int(round(at(t, d["broken"], fnf)))
+    if loading == "cyclic":
+        # the rut depth of a cyclic run: under each pass's peak load (between passes the wheel
+        # is lifted); its flow number from that series against the equivalent loading time
+        rows = cyclic_passes(d)
+        if rows:
+            n = np.array([x[0] for x in rows], float)
+            peak = np.array([x[1] for x in rows])
+            rec["rut_mm"] = float(peak[-1])
+            rec["fn_vertical"] = flow(n * 0.0837, peak)
+            rec["fn_lateral"] = {"rate": None, "francken": None}
+            fn = rec["fn_vertical"]["rate"]
+            rec["broken_at_fn"] = None if fn is None else int(round(at(d["t"], d["broken"], fn / 0.0837 * 60 / 53)))
     return rec, d
 
 
@@ -142,11 +140,18 @@ def cyclic_record(cyc, stat, t_pass=0.0837):
         return None
     n, peak, perm = (np.array(x) for x in zip(*rows))
     st_t, st_r = stat[1]["t"], 1e3 * stat[1]["rut_contact"]
-    ok = n * t_pass <= st_t[-1] + 0.01 * t_pass    # (the twin's last step rounds its time)
+    ok = n * t_pass <= st_t[-1] + 1e-9
     static = np.interp(n * t_pass, st_t, st_r)
+    # a haversine pass carries half the impulse of a pass at the full load: the static rut
+    # after the same impulse, at half the equivalent loading time
+    half = np.interp(0.5 * n * t_pass, st_t, st_r)
     last = int(np.nonzero(ok)[0][-1]) if ok.any() else None
+    tail = slice(len(n) // 2, None)
     return {"passes": n.tolist(), "peak_mm": peak.tolist(), "unloaded_mm": perm.tolist(),
             "static_mm": [float(x) if o else None for x, o in zip(static, ok)],
+            "static_same_impulse_mm": half.tolist(),
+            "peak_over_static_same_impulse": None if last is None or half[last] <= 0 else float(peak[last] / half[last]),
+            "static_same_impulse_growth_per_pass_mm": float(np.polyfit(n[tail], half[tail], 1)[0]) if len(n) >= 6 else None,
             "last_compared_pass": None if last is None else int(n[last]),
             "peak_over_static": None if last is None or static[last] <= 0 else float(peak[last] / static[last]),
             "peak_growth_per_pass_mm": float(np.polyfit(n[len(n) // 2:], peak[len(n) // 2:], 1)[0]) if len(n) >= 6 else None,
@@ -385,6 +390,8 @@ def figures(runs, figdir):
         st = [(n, v) for n, v in zip(cy["passes"], cy["static_mm"]) if v is not None]
         if st:
             ax.plot(*zip(*st), "-", color="C0", label="static, at the same equivalent loading time")
+        ax.plot(cy["passes"], cy["static_same_impulse_mm"], "--", color="C0",
+                label="static, after the same impulse (half that time)")
         ax.set_xlabel("passes (equivalent static loading time = passes x 0.0837 s)")
         ax.set_ylabel("rut depth (mm)")
         ax.set_title(f"{rec['scene']} {rec['width']} mm, seed {rec['seed']}: cyclic (haversine) against static loading",
@@ -431,14 +438,17 @@ def main(argv=None):
         cy = r.get("cyclic")
         if cy and cy["last_compared_pass"]:
             i = cy["passes"].index(cy["last_compared_pass"])
+            g = lambda x: fmt(x and 1e3 * x, "{:.2f}")    # noqa: E731
             cyc_lines.append(f"| {r['name']} | {cy['last_compared_pass']} | {cy['peak_mm'][i]:.3f} | "
                              f"{cy['unloaded_mm'][i]:.3f} | {cy['static_mm'][i]:.3f} | {cy['peak_over_static']:.2f} | "
-                             f"{fmt(cy['peak_growth_per_pass_mm'] and 1e3 * cy['peak_growth_per_pass_mm'], '{:.2f}')} | "
-                             f"{fmt(cy['static_growth_per_pass_mm'] and 1e3 * cy['static_growth_per_pass_mm'], '{:.2f}')} |")
+                             f"{cy['static_same_impulse_mm'][i]:.3f} | {cy['peak_over_static_same_impulse']:.2f} | "
+                             f"{g(cy['peak_growth_per_pass_mm'])} / {g(cy['static_growth_per_pass_mm'])} / "
+                             f"{g(cy['static_same_impulse_growth_per_pass_mm'])} |")
     if cyc_lines:
         text += ("\n\nCyclic against static loading (same sample, same equivalent loading time)\n\n"
-                 "| run | passes | rut under the peak (mm) | unloaded rut (mm) | static rut (mm) | peak / static | "
-                 "growth per pass, cyclic (µm) | static (µm) |\n|---|---|---|---|---|---|---|---|\n" + "\n".join(cyc_lines))
+                 "| run | passes | rut under the peak (mm) | unloaded rut (mm) | static rut, same time (mm) | peak / static | "
+                 "static rut, same impulse (mm) | peak / static | growth per pass, last half: cyclic / static same "
+                 "time / same impulse (µm) |\n|---|---|---|---|---|---|---|---|---|\n" + "\n".join(cyc_lines))
     with open(os.path.join(a.dir, "runs.md"), "w") as f:
         f.write(text + "\n")
     print(text)

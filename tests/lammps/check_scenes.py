@@ -227,10 +227,16 @@ def gravity(args, c):
     c.true("the wheel carried the pulse", max(d["wheel_force"]) > 0.9 * 700.0)
     run_deck(args, "unconfined", work, 1, sample, "stat", time="0.001")
     run_deck(args, "unconfined", work, 1, sample, "off", time="0.001",
-             extra=("-var", "loading", "cyclic", "-var", "gravity", "0"))
+             extra=("-var", "loading", "cyclic", "-var", "gravity", "0", "-var", "mscale", "1000"))
     for prefix in ("stat", "off"):
         with open(os.path.join(work, prefix + ".log")) as f:
-            c.true(f"{prefix}: no gravity", re.search(r"^fix grav ", f.read(), re.M) is None)
+            text = f.read()
+        c.true(f"{prefix}: no gravity", re.search(r"^fix grav ", text, re.M) is None)
+        # the default density scaling (1000) is too large for cyclic loading: the deck says so
+        c.true(f"{prefix}: the cyclic warning only with cyclic loading at mscale > 100",
+               (re.search(r"^WARNING: cyclic loading with density scaling 1000", text, re.M) is not None)
+               == (prefix == "off"))
+    c.true("cyc: no warning at mscale 10", re.search(r"^WARNING: cyclic loading", log, re.M) is None)
     if not args.keep:
         shutil.rmtree(work, ignore_errors=True)
 

@@ -119,6 +119,32 @@ for fig in ("fig08_rut_203", "fig15_bonds_unconfined", "fig16_22_damage", "fig21
     check(f"{fig}.png written", os.path.exists(p) and os.path.getsize(p) > 10000)
 md = open(os.path.join(work, "runs.md")).read()
 check("runs.md: one row per run", md.count("\n| ") == 8 and "confined_254_s2_static" in md)
+# a cyclic run with known passes: within pass k (1-based) the rut rises from 0.1 k to
+# 0.1 k + 1 mm and is held between passes; the static twin ruts 1 mm per second of loading
+cw = tempfile.mkdtemp(prefix="asphalt-study-cyclic-")
+T, TP, NP = 60 / 53, 0.0837, 6
+tt = np.arange(0.0, NP * T + 1e-9, 0.004)
+k = np.floor(tt / T)
+tm = tt - k * T
+on = tm < TP
+passes = k + np.minimum(tm, TP) / TP
+rut = 1e-3 * (0.1 * (k + 1) + np.where(on, np.sin(np.pi * tm / TP) ** 2, 0.0))
+write_run(cw, "unconfined_203_s1_cyclic", tt, {"passes": passes, "rut_contact": rut,
+                                                "wheel_contacts": np.where(on, 3.0, 0.0)}, wall_s=60)
+ts = np.linspace(0.0, (NP + 1) * TP, 400)
+write_run(cw, "unconfined_203_s1_static", ts, {"rut_contact": 1e-3 * ts}, wall_s=5)
+r = subprocess.run([sys.executable, os.path.join(TOOLS, "study_tables.py"), cw], capture_output=True, text=True)
+check(f"cyclic: runs ({r.stderr[-200:]})", r.returncode == 0)
+cy = {x["name"]: x for x in json.load(open(os.path.join(cw, "study.json")))["runs"]}["unconfined_203_s1_cyclic"]["cyclic"]
+check(f"cyclic: {NP - 1} complete passes (the last has no rest row after it... {cy['passes']})",
+      cy["passes"] == list(range(1, NP + 1)) or cy["passes"] == list(range(1, NP)))
+n = cy["passes"][-1]
+check(f"cyclic: peak of pass {n} = 0.1 n + 1 mm ({cy['peak_mm'][-1]:.4f})", abs(cy["peak_mm"][-1] - (0.1 * n + 1)) < 6e-3)    # sampled every 4 ms
+check(f"cyclic: unloaded at its start = 0.1 n mm ({cy['unloaded_mm'][-1]:.4f})", abs(cy["unloaded_mm"][-1] - 0.1 * n) < 2e-3)
+check(f"cyclic: static at the same time n x pass ({cy['static_mm'][-1]})", abs(cy["static_mm"][-1] - n * TP) < 1e-6)
+check(f"cyclic: static after the same impulse, half that ({cy['static_same_impulse_mm'][-1]:.5f})",
+      abs(cy["static_same_impulse_mm"][-1] - 0.5 * n * TP) < 1e-6)
+check(f"cyclic: growth per pass 0.1 mm ({cy['peak_growth_per_pass_mm']:.4f})", abs(cy["peak_growth_per_pass_mm"] - 0.1) < 2e-3)
 r = subprocess.run([sys.executable, os.path.join(TOOLS, "study_tables.py"), tempfile.mkdtemp()],
                    capture_output=True, text=True)
 check(f"an empty folder is an error that says so ({r.stderr.strip()[:80]})",
