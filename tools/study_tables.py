@@ -104,6 +104,11 @@ def run_record(prefix, stop_rut):
             n = np.array([x[0] for x in rows], float)
             peak = np.array([x[1] for x in rows])
             rec["rut_mm"] = float(peak[-1])
+            if scene == "confined":    # the wall reactions under the last pass's peak load
+                idx = cyclic_pass_rows(d)[-1][1]
+                i = int(idx[np.argmax(d["rut_contact"][idx])])
+                rec["wall_left"], rec["wall_right"] = -float(d["wall_left"][i]), float(d["wall_right"][i])
+                rec["wall_mean"] = 0.5 * (rec["wall_left"] + rec["wall_right"])
             rec["fn_vertical"] = flow(n * 0.0837, peak)
             rec["fn_lateral"] = {"rate": None, "francken": None}
             fn = rec["fn_vertical"]["rate"]
@@ -116,10 +121,9 @@ def legend(ax, **kw):
         ax.legend(**kw)
 
 
-def cyclic_passes(d, t_pass=0.0837):
-    """Per pass of a cyclic run: the rut depth under the pulse's peak load (the largest in
-    the pass) and the unloaded surface at the pass's start (the smallest in it), in mm.
-    Only complete passes (a row past the pass's end)."""
+def cyclic_pass_rows(d):
+    """Per complete pass of a cyclic run (a row past the pass's end): its number (1-based)
+    and the indices of its loaded rows with the wheel in contact."""
     k_of = np.floor(d["passes"] - 1e-9).astype(int)
     loaded = d["passes"] - np.floor(d["passes"] - 1e-9) < 1.0 - 1e-9    # rows inside a pass
     out = []
@@ -127,9 +131,16 @@ def cyclic_passes(d, t_pass=0.0837):
         m = (k_of == k) & loaded & (d["wheel_contacts"] > 0)
         if m.sum() < 3 or not np.any((k_of == k) & ~loaded):    # not ended yet
             continue
-        r = d["rut_contact"][m]
-        out.append((k + 1, 1e3 * float(r.max()), 1e3 * float(r.min())))
+        out.append((k + 1, np.nonzero(m)[0]))
     return out
+
+
+def cyclic_passes(d, t_pass=0.0837):
+    """Per pass of a cyclic run: the rut depth under the pulse's peak load (the largest in
+    the pass) and the unloaded surface at the pass's start (the smallest in it), in mm.
+    Only complete passes."""
+    return [(n, 1e3 * float(d["rut_contact"][i].max()), 1e3 * float(d["rut_contact"][i].min()))
+            for n, i in cyclic_pass_rows(d)]
 
 
 def cyclic_record(cyc, stat, t_pass=0.0837):
