@@ -69,7 +69,7 @@ def main(argv=None):
 
 
 def report(a):
-    cyclic = getattr(a, "loading", "static") == "cyclic"
+    cyclic = a.loading == "cyclic"
     path = a.study or os.path.join(HERE, "accuracy", f"{a.scene}{'_cyclic' if cyclic else ''}.json")
     head = f"expected error (docs/accuracy.md): density scaling {a.mscale:g}, dt {a.dt:.4g} s"
     if not (a.critical > 0):

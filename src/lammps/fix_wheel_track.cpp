@@ -35,6 +35,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "math_const.h"
 #include "memory.h"
 #include "update.h"
 #include "utils.h"
@@ -545,7 +546,8 @@ void FixWheelTrack::set_geometry()
                    "plate y {:.6g}, x [{:.6g}, {:.6g}]{}; wheel x [{:.6g}, {:.6g}], bottom y "
                    "{:.6g}, height {:.6g}; load {:.6g} N/m; gauges at y {:.6g} (band {:.6g})\n",
                    confined ? "confined" : "unconfined", cyclic ? "cyclic" : "static",
-                   cyclic ? (haversine ? " (haversine pulses)" : " (square pulses)") : "", sample_xlo, sample_xhi, sample_ytop, plate_y, plate_xlo, plate_xhi,
+                   cyclic ? (haversine ? " (haversine pulses)" : " (square pulses)") : "",
+                   sample_xlo, sample_xhi, sample_ytop, plate_y, plate_xlo, plate_xhi,
                    confined ? fmt::format("; walls at x {:.6g} and {:.6g}", wall_xlo, wall_xhi)
                             : std::string(),
                    wx0, wx1, wheel_y, wheel_h, load, gauge_y, gauge_band);
@@ -629,18 +631,31 @@ void FixWheelTrack::post_run()
                    sums[S_WFY] / thickness, load, full_tol, t_load - ramp, full_wait);
 }
 
+/* Cyclic loading: the pass k = floor(t / T) and the time tm = t - k T into it (T =
+   60/passes_per_min), robust to round-off at the period's boundaries. */
+void FixWheelTrack::pass_phase(double t, double &k, double &tm) const
+{
+  const double period = 60.0 / passes_per_min;
+  k = std::floor((t + 1e-6 * update->dt) / period);
+  tm = t - k * period;
+}
+
+/* Whether the time tm into a pass is inside its loaded part. */
+bool FixWheelTrack::in_pass(double tm) const
+{
+  return tm < t_pass - 1e-6 * update->dt;
+}
+
 /* The load schedule P(t), t = loading time since the first contact. */
 double FixWheelTrack::schedule(double t) const
 {
   if (!cyclic) return (ramp > 0.0 && t < ramp) ? load * t / ramp : load;
-  const double period = 60.0 / passes_per_min;
-  const double eps = 1e-6 * update->dt;
-  const double k = std::floor((t + eps) / period);
-  const double tm = t - k * period;
-  if (tm >= t_pass - eps) return 0.0;
+  double k, tm;
+  pass_phase(t, k, tm);
+  if (!in_pass(tm)) return 0.0;
   if (!haversine) return load;
   // the load of a wheel rolling over the section: rises and falls smoothly over the pass
-  const double s = std::sin(3.14159265358979323846 * tm / t_pass);
+  const double s = std::sin(MathConst::MY_PI * tm / t_pass);
   return load * s * s;
 }
 
@@ -649,11 +664,9 @@ double FixWheelTrack::schedule(double t) const
 bool FixWheelTrack::full_load_applied(double t) const
 {
   if (!cyclic) return schedule(t) >= load;
-  const double period = 60.0 / passes_per_min;
-  const double eps = 1e-6 * update->dt;
-  const double tm = t - std::floor((t + eps) / period) * period;
-  if (tm >= t_pass - eps) return false;
-  return !haversine || tm >= 0.5 * t_pass - eps;
+  double k, tm;
+  pass_phase(t, k, tm);
+  return in_pass(tm) && (!haversine || tm >= 0.5 * t_pass - 1e-6 * update->dt);
 }
 
 /* Equivalent passes: the loading time over the pass time (static) or the passes done
@@ -662,11 +675,9 @@ bool FixWheelTrack::full_load_applied(double t) const
 double FixWheelTrack::passes(double t) const
 {
   if (!cyclic) return t / t_pass;
-  const double period = 60.0 / passes_per_min;
-  const double eps = 1e-6 * update->dt;
-  const double k = std::floor((t + eps) / period);
-  const double tm = std::max(0.0, t - k * period);
-  return k + std::min(tm, t_pass) / t_pass;
+  double k, tm;
+  pass_phase(t, k, tm);
+  return k + std::min(std::max(0.0, tm), t_pass) / t_pass;
 }
 
 void FixWheelTrack::post_force(int /*vflag*/)

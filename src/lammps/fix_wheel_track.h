@@ -114,6 +114,8 @@ class FixWheelTrack : public Fix {
   void check_overlaps();
   double schedule(double t) const;
   bool full_load_applied(double t) const;
+  void pass_phase(double t, double &k, double &tm) const;
+  bool in_pass(double tm) const;
   void check_pair();
   double passes(double t) const;
   void contacts(bool update_history);

@@ -663,20 +663,17 @@ void PairGranVepd::check_packing_timestep(bool first)
     asphalt_dem::reverse_comm_pair(comm, this);
     rcomm_ksum = 0;
   }
-  struct {
-    double dt;
-    tagint tag;
-  } in[2] = {{std::numeric_limits<double>::max(), 0}, {std::numeric_limits<double>::max(), 0}}, out[2];
+  // the smallest of each bound over the packing, and the atom that sets it
+  asphalt_dem::Extreme lo[2] = {{std::numeric_limits<double>::max(), 0, 0},
+                                {std::numeric_limits<double>::max(), 0, 0}};
   for (int i = 0; i < nlocal; i++) {
     double ds, du;
     vepd::ParticleStiffness::bounds(&ksum[(size_t) i * NA], rmass[i], radius[i], cin, ds, du);
-    if (ds < in[0].dt) in[0] = {ds, atom->tag[i]};
-    if (du < in[1].dt) in[1] = {du, atom->tag[i]};
+    if (ds < lo[0].value) lo[0] = {ds, atom->tag[i], 0};
+    if (du < lo[1].value) lo[1] = {du, atom->tag[i], 0};
   }
-  for (int b = 0; b < 2; b++) {
-    const asphalt_dem::Extreme e = asphalt_dem::reduce_extreme(world, {in[b].dt, in[b].tag, 0}, false);
-    out[b] = {e.value, e.tag};
-  }
+  asphalt_dem::Extreme out[2];
+  for (int b = 0; b < 2; b++) out[b] = asphalt_dem::reduce_extreme(world, lo[b], false);
   // an overlap of the linear law is a force locked in from the start (a packing that was
   // not settled, radii changed after the packing): above 5 % of the radius, say so
   MPI_Allreduce(&lin_overlap[0], &lin_overlap[1], 1, MPI_DOUBLE, MPI_MAX, world);
@@ -686,37 +683,37 @@ void PairGranVepd::check_packing_timestep(bool first)
                    "linear-law forces start at k_n times that overlap; settle or regenerate the sample "
                    "(tools/make_sample.py keeps them below 0.02)",
                    lin_overlap[1]);
-  if (out[0].dt >= std::numeric_limits<double>::max()) {    // no contact at all
+  if (out[0].value >= std::numeric_limits<double>::max()) {    // no contact at all
     dt_packing = pvector[0] = pvector[1] = 0.0;
     return;
   }
-  dt_packing = out[0].dt;
-  pvector[0] = comm->me == 0 ? out[0].dt : 0.0;
-  pvector[1] = comm->me == 0 ? out[1].dt : 0.0;
+  dt_packing = out[0].value;
+  pvector[0] = comm->me == 0 ? out[0].value : 0.0;
+  pvector[1] = comm->me == 0 ? out[1].value : 0.0;
   const double dt = update->dt;
   if (comm->me == 0)
     utils::logmesg(lmp,
                    "pair gran/vepd: time step {:.6g}; the packing is stable below {:.6g} (atom {}) and "
                    "unstable above {:.6g} (atom {})\n",
-                   dt, out[0].dt, out[0].tag, out[1].dt, out[1].tag);
+                   dt, out[0].value, out[0].tag, out[1].value, out[1].tag);
   if (dt_check == 0) return;
   const std::string why = fmt::format(
       "(atom {}: its mass and its contacts' stiffnesses); set timestep {:.6g} or less, below which "
       "the packing is stable",
-      out[1].tag, out[0].dt);
-  if (dt > out[1].dt) {
+      out[1].tag, out[0].value);
+  if (dt > out[1].value) {
     if (dt_check == 2 && first)
       error->all(FLERR, "Pair gran/vepd: time step {:.6g} is above the stability limit {:.6g} of the packing {} "
-                 "(or 'dt/check warn' to run anyway)", dt, out[1].dt, why);
+                 "(or 'dt/check warn' to run anyway)", dt, out[1].value, why);
     else if (comm->me == 0)
       error->warning(FLERR, "Pair gran/vepd: time step {:.6g} is above the stability limit {:.6g} of the "
                      "undamaged, sticking packing {} (a continued run is not refused: damage and sliding "
-                     "soften it)", dt, out[1].dt, why);
-  } else if (dt > out[0].dt && comm->me == 0)
+                     "soften it)", dt, out[1].value, why);
+  } else if (dt > out[0].value && comm->me == 0)
     error->warning(FLERR,
                    "Pair gran/vepd: time step {:.6g} is above the packing's guaranteed-stable bound {:.6g} "
                    "(atom {}) and below its stability limit {:.6g}: the run may become unstable",
-                   dt, out[0].dt, out[0].tag, out[1].dt);
+                   dt, out[0].value, out[0].tag, out[1].value);
 }
 
 int PairGranVepd::pack_reverse_comm(int n, int first, double *buf)
