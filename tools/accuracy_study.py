@@ -115,9 +115,12 @@ def plot(table, scene, t_load, png):
     marks = (("rut_max", "o", "C0", "largest, over the whole loading"),
              ("rut_max_late", "^", "C2", "largest after the first 10 % (load taken up)"),
              ("rut_rms", "s", "C1", "RMS"))
+    if any("peak_max" in row for row in table):    # cyclic: the error that the study quotes
+        marks += (("peak_max", "D", "C3", "under each pass's peak, largest over the passes"),)
     for k, row in enumerate(table[1:]):
         for key, mk, col, lab in marks:
-            ax.loglog(row["wall"], max(row[key], 1e-5), mk, color=col, label=lab if k == 0 else None)
+            if key in row:
+                ax.loglog(row["wall"], max(row[key], 1e-5), mk, color=col, label=lab if k == 0 else None)
         ax.annotate(f"x{row['mscale']:g}, {row['dt_fraction'] or 0:g}c", (row["wall"], max(row["rut_max"], 1e-5)),
                     fontsize=7, xytext=(3, 3), textcoords="offset points")
     ax.axvline(table[0]["wall"], color="grey", lw=0.8, ls="--", label="the reference run's wall time")

@@ -121,6 +121,15 @@ def legend(ax, **kw):
         ax.legend(**kw)
 
 
+def decorate(ax, ylabel, title, xlabel="equivalent static loading time (s)", title_size=None, legend_size=None):
+    """Axis labels, title, legend (if anything is labelled) and grid of a study figure."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, **({"fontsize": title_size} if title_size else {}))
+    legend(ax, **({"fontsize": legend_size} if legend_size else {}))
+    ax.grid(alpha=0.3)
+
+
 def cyclic_pass_rows(d):
     """Per complete pass of a cyclic run (a row past the pass's end): its number (1-based)
     and the indices of its loaded rows with the wheel in contact."""
@@ -266,11 +275,7 @@ def figures(runs, figdir):
             r = get(scene, "203", seed)
             if r:
                 ax.plot(r[1]["t"], 1e3 * r[1]["rut_contact"], styles[seed], color=col, label=f"{scene}, seed {seed}")
-    ax.set_xlabel("equivalent static loading time (s)")
-    ax.set_ylabel("rut depth (mm)")
-    ax.set_title("203.3 mm samples: rut depth (seed Fig. 8)")
-    legend(ax)
-    ax.grid(alpha=0.3)
+    decorate(ax, "rut depth (mm)", "203.3 mm samples: rut depth (seed Fig. 8)")
     save(fig, "fig08_rut_203.png")
     # Figs. 15 and 21: broken bonds with the rut depth, flow number marked
     for scene, fname, figno in (("unconfined", "fig15_bonds_unconfined.png", "15"),
@@ -306,11 +311,7 @@ def figures(runs, figdir):
                 d = r[1]
                 ax.plot(d["t"], d["damaged_ep"], styles[seed], color="C3", label=f"D_ep > 0, seed {seed}")
                 ax.plot(d["t"], d["damaged_ve"], styles[seed], color="C2", label=f"D_ve > 0, seed {seed}")
-        ax.set_xlabel("equivalent static loading time (s)")
-        ax.set_ylabel("intact bonds with damage")
-        ax.set_title(f"{scene} 203.3 mm (seed Fig. {figno})", fontsize=9)
-        legend(ax, fontsize=7)
-        ax.grid(alpha=0.3)
+        decorate(ax, "intact bonds with damage", f"{scene} 203.3 mm (seed Fig. {figno})", title_size=9, legend_size=7)
     save(fig, "fig16_22_damage.png")
     # Fig. 23: lateral deformation against time, with the rut depth
     fig, axs = plt.subplots(1, 2, figsize=(10, 3.8), sharey=True)
@@ -341,11 +342,7 @@ def figures(runs, figdir):
             d = r[1]
             ax.plot(d["t"], -d["wall_left"], styles[seed], color="C0", label=f"left wall, seed {seed}")
             ax.plot(d["t"], d["wall_right"], styles[seed], color="C3", label=f"right wall, seed {seed}")
-    ax.set_xlabel("equivalent static loading time (s)")
-    ax.set_ylabel("outward horizontal reaction (N per m of thickness)")
-    ax.set_title("confined 203.3 mm: wall reactions (seed Fig. 24)")
-    legend(ax, fontsize=7)
-    ax.grid(alpha=0.3)
+    decorate(ax, "outward horizontal reaction (N per m of thickness)", "confined 203.3 mm: wall reactions (seed Fig. 24)", legend_size=7)
     save(fig, "fig24_walls_203.png")
     # Figs. 25-27: 203.3 against 254 mm
     fig, axs = plt.subplots(1, 2, figsize=(10, 3.8))
@@ -355,11 +352,7 @@ def figures(runs, figdir):
                 r = get(scene, width, seed)
                 if r:
                     ax.plot(r[1]["t"], 1e3 * r[1]["rut_contact"], styles[seed], color=col, label=f"{width} mm, seed {seed}")
-        ax.set_xlabel("equivalent static loading time (s)")
-        ax.set_ylabel("rut depth (mm)")
-        ax.set_title(f"{scene}: 203.3 against 254 mm (seed Fig. 25)", fontsize=9)
-        legend(ax, fontsize=7)
-        ax.grid(alpha=0.3)
+        decorate(ax, "rut depth (mm)", f"{scene}: 203.3 against 254 mm (seed Fig. 25)", title_size=9, legend_size=7)
     save(fig, "fig25_width_rut.png")
     fig, ax = plt.subplots(figsize=(7, 4))
     for width, col in (("203", "C0"), ("254", "C3")):
@@ -370,11 +363,7 @@ def figures(runs, figdir):
                 ax.plot(d["t"], 1e3 * d["rut_contact"], styles[seed], color=col, lw=0.8, label=f"vertical, {width} mm, seed {seed}")
                 ax.plot(d["t"], 1e3 * (d["lateral_left"] + d["lateral_right"]), styles[seed], color=col, lw=2,
                         alpha=0.5, label=f"widening, {width} mm, seed {seed}")
-    ax.set_xlabel("equivalent static loading time (s)")
-    ax.set_ylabel("deformation (mm)")
-    ax.set_title("unconfined: vertical and horizontal deformation, 203.3 and 254 mm (seed Fig. 26)", fontsize=9)
-    legend(ax, fontsize=7)
-    ax.grid(alpha=0.3)
+    decorate(ax, "deformation (mm)", "unconfined: vertical and horizontal deformation, 203.3 and 254 mm (seed Fig. 26)", title_size=9, legend_size=7)
     save(fig, "fig26_width_lateral.png")
     fig, ax = plt.subplots(figsize=(7, 4))
     for width, col in (("203", "C0"), ("254", "C3")):
@@ -384,11 +373,7 @@ def figures(runs, figdir):
                 d = r[1]
                 ax.plot(d["t"], 0.5 * (d["wall_right"] - d["wall_left"]), styles[seed], color=col,
                         label=f"{width} mm, seed {seed}")
-    ax.set_xlabel("equivalent static loading time (s)")
-    ax.set_ylabel("mean outward wall reaction (N/m)")
-    ax.set_title("confined: wall reactions, 203.3 and 254 mm (seed Fig. 27)", fontsize=9)
-    legend(ax, fontsize=7)
-    ax.grid(alpha=0.3)
+    decorate(ax, "mean outward wall reaction (N/m)", "confined: wall reactions, 203.3 and 254 mm (seed Fig. 27)", title_size=9, legend_size=7)
     save(fig, "fig27_width_walls.png")
     # cyclic against static loading on the same sample (the runs that have both)
     for name, (rec, d) in sorted(runs.items()):

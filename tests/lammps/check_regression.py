@@ -94,7 +94,7 @@ if __name__ == "__main__":
             w = max(abs(a - b) for a, b in zip(now[k], ref[k]))
             c.true(f"{k} bonds: largest difference {w:g} (tolerance 1)", w <= 1)
         if args.case == "cyclic":    # the wheel lifts off between passes: rut depth < 0 there
-            c.true("the passes load the sample", max(ref["rut_contact"]) > 0 and ref["rut_contact"][-1] > 0)
+            c.true("the passes load the sample", max(now["rut_contact"]) > 0 and now["rut_contact"][-1] > 0)
         else:
-            c.true("the rut grows over the run", ref["rut_contact"][-1] > ref["rut_contact"][len(ref["t"]) // 2] > 0)
+            c.true("the rut grows over the run", now["rut_contact"][-1] > now["rut_contact"][len(now["t"]) // 2] > 0)
     c.finish()
