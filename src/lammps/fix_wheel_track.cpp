@@ -6,6 +6,7 @@
 #include "fix_wheel_track.h"
 
 #include "asphalt_cite.h"
+#include "lmp_compat.h"
 #include "lmp_parameters.h"
 #include "rig/messages.h"
 #include "mpi_extreme.h"
@@ -18,7 +19,7 @@
 #include "error.h"
 #include "group.h"
 #include "input.h"
-#include "memory.h"
+#include "modify.h"
 #include "update.h"
 #include "utils.h"
 #include "variable.h"
@@ -32,7 +33,7 @@ using namespace FixConst;
 
 /* fix ID group wheel/track [file material_1 ... material_N] keyword value ... */
 FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), warned_full(false), wheel_clear(0.0), gauge_step(-1), nhist(0), hist(nullptr)
+    Fix(lmp, narg, arg), warned_full(false), wheel_clear(0.0), gauge_step(-1), nhist(0), store(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(asphalt_dem::CITE_SEED);
   gauge_now[0] = gauge_now[1] = 0.0;
@@ -55,22 +56,32 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extvector = 0;
   restart_global = 1;
-  restart_peratom = 1;
   nhist = vepd::Contact::wall_history_size(domain->dimension);
-  maxexchange = rig::NSURF * nhist;
   create_attribute = 1;    // atoms created later start without history (set_arrays)
-  grow_arrays(atom->nmax);
-  atom->add_callback(Atom::GROW);
-  atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
   define_output_variables();
+}
+
+/* The per-atom wall history, one slot block per surface, in an internal store fix
+   <ID>_WALLS that LAMMPS grows, sorts, migrates and restarts (as fix wall/gran's). */
+void FixWheelTrack::post_constructor()
+{
+  store = asphalt_dem::add_peratom_store(lmp, std::string(id) + "_WALLS", rig::NSURF * nhist);
 }
 
 FixWheelTrack::~FixWheelTrack()
 {
-  atom->delete_callback(id, Atom::GROW);
-  atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(hist);
+  const std::string sid = std::string(id) + "_WALLS";
+  if (modify->nfix && modify->find_fix(sid) >= 0) modify->delete_fix(sid);
+}
+
+void FixWheelTrack::set_arrays(int i)
+{
+  for (int k = 0; k < rig::NSURF * nhist; k++) asphalt_dem::peratom_store(store)[i][k] = 0.0;
+}
+
+rig::LocalParticles FixWheelTrack::particles() const
+{
+  return {atom->nlocal, atom->x, atom->radius, atom->mask, groupbit};
 }
 
 /* The optional 'file material_1 ... material_N' (else the pair's): read and kept to be
@@ -103,11 +114,7 @@ int FixWheelTrack::parse_file_arguments(int narg, char **arg)
    and are equal-style f_ID[n], measured only when read.  Docs: Output. */
 void FixWheelTrack::define_output_variables()
 {
-  for (int n = 0; n < rig::NOUT; n++) {
-    const std::string name = fmt::format("{}_{}", id, rig::output_names()[n].name);
-    input->variable->set(rig::measured_output(n) ? fmt::format("{} equal f_{}[{}]", name, id, n + 1)
-                                                 : fmt::format("{} internal 0.0", name));
-  }
+  for (int n = 0; n < rig::NOUT; n++) input->variable->set(rig::output_variable(id, n, true));
 }
 
 void FixWheelTrack::update_output_variables()
@@ -123,15 +130,13 @@ int FixWheelTrack::setmask()
 
 void FixWheelTrack::init()
 {
-  if (domain->dimension != 2) error->all(FLERR, "Fix wheel/track: 3D is not supported yet");
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix wheel/track does not support run_style respa");
   init_walls();
   // the output variables' indices (-1: deleted by the deck)
   output_var.assign(rig::NOUT, -1);
   for (int n = 0; n < rig::NOUT; n++) {
-    const std::string name = fmt::format("{}_{}", id, rig::output_names()[n].name);
-    const int iv = input->variable->find(name.c_str());
+    const int iv = input->variable->find(rig::output_variable(id, n, false).c_str());
     if (iv >= 0 && input->variable->internalstyle(iv)) output_var[n] = iv;
   }
 }
@@ -144,15 +149,8 @@ void FixWheelTrack::init_walls()
   std::vector<vepd::LinearParams> laws = file_walls;
   PairGranVepd *pair = PairGranVepd::find(lmp);
   if (pair) {
-    const double tp = pair->thickness_2d();
-    if (!s.user_thickness)
-      s.thickness = tp;
-    else if (std::fabs(s.thickness - tp) > 1e-12 * tp)
-      error->all(FLERR,
-                 "Fix wheel/track: thickness = {} differs from pair gran/vepd's thickness = {}: the rig's "
-                 "contacts (kn = 2 E t) and the particles' would model different slabs (omit the fix's "
-                 "thickness keyword to use the pair's)",
-                 s.thickness, tp);
+    const std::string msg = rig::adopt_thickness(s, pair->thickness_2d());
+    if (!msg.empty()) error->all(FLERR, msg);
     const std::vector<std::string> &pm = pair->type_materials();
     laws = asphalt_dem::wall_laws(lmp, *pair->parameter_set(), pm, "Fix wheel/track (pair gran/vepd's file)");
     for (int i = 1; i < (int) type_material.size(); i++) {
@@ -171,17 +169,8 @@ void FixWheelTrack::init_walls()
 /* The rig's geometry from the keywords and, where not given, from the group's atoms. */
 void FixWheelTrack::set_geometry()
 {
-  double **x = atom->x;
-  const double *radius = atom->radius;
-  const int *mask = atom->mask;
-  // min(x - R), -max(x + R), -max(y + R), min(y - R); the count
-  double lo[4] = {rig::kInf, rig::kInf, rig::kInf, rig::kInf}, glo[4], n = 0.0, count = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double e[4] = {x[i][0] - radius[i], -(x[i][0] + radius[i]), -(x[i][1] + radius[i]), x[i][1] - radius[i]};
-    for (int k = 0; k < 4; k++) lo[k] = std::min(lo[k], e[k]);
-    n += 1.0;
-  }
+  double lo[4], glo[4], n, count, cover[2], glob[2];    // see rig::local_extent
+  rig::local_extent(particles(), lo, n);
   MPI_Allreduce(lo, glo, 4, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(&n, &count, 1, MPI_DOUBLE, MPI_SUM, world);
   if (count == 0.0) error->all(FLERR, "Fix wheel/track: group {} has no atoms", group->names[igroup]);
@@ -192,21 +181,12 @@ void FixWheelTrack::set_geometry()
     error->all(FLERR, e.what());
   }
   // some centre must be under the wheel; the lowest bottom that clears every particle
-  const double wx0 = g.wheel_x0(), wx1 = g.wheel_x1();
-  double loc[2] = {0.0, -rig::kInf}, glob[2];
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    if (x[i][0] >= wx0 && x[i][0] <= wx1) loc[0] = 1.0;
-    loc[1] = std::max(loc[1], rig::wheel_clearance(x[i][0], x[i][1], radius[i], wx0, wx1));
-  }
-  MPI_Allreduce(loc, glob, 2, MPI_DOUBLE, MPI_MAX, world);
-  if (glob[0] == 0.0)
-    error->all(FLERR, "Fix wheel/track: the wheel is not above the sample: no atom of group {} has its centre "
-               "under the wheel (x in [{}, {}])", group->names[igroup], wx0, wx1);
+  rig::local_wheel_cover(particles(), g.wheel_x0(), g.wheel_x1(), cover);
+  MPI_Allreduce(cover, glob, 2, MPI_DOUBLE, MPI_MAX, world);
   wheel_clear = glob[1];
   const double wheel_y = rig.settings.wheel_y.or_else(wheel_clear);
-  if (wheel_y <= g.plate_y)
-    error->all(FLERR, "Fix wheel/track: the wheel's bottom y = {} is not above the plate y = {}", wheel_y, g.plate_y);
+  const std::string msg = rig::wheel_position_error(g, glob[0] != 0.0, wheel_y, group->names[igroup]);
+  if (!msg.empty()) error->all(FLERR, msg);
   rig.set_geometry(g, wheel_y);
   if (comm->me == 0) utils::logmesg(lmp, rig::describe(rig.settings, g, wheel_y));
 }
@@ -215,14 +195,8 @@ void FixWheelTrack::set_geometry()
    at the start beyond overlap/tol radii. */
 void FixWheelTrack::check_overlaps()
 {
-  double worst[rig::NSURF] = {0.0, 0.0, 0.0, 0.0}, gworst[rig::NSURF];
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    rig::SurfaceContact sc;
-    for (int s = 0; s < rig::NSURF; s++)
-      if (rig.active(s) && rig.surfaces()[s]->contact(atom->x[i], atom->radius[i], sc))
-        worst[s] = std::max(worst[s], sc.overlap / atom->radius[i]);
-  }
+  double worst[rig::NSURF], gworst[rig::NSURF];
+  rig.local_start_overlaps(particles(), worst);
   MPI_Allreduce(worst, gworst, rig::NSURF, MPI_DOUBLE, MPI_MAX, world);
   const std::string msg = rig::start_overlap_error(gworst, rig.settings, rig.geometry, rig.wheel_y, wheel_clear);
   if (!msg.empty()) error->all(FLERR, msg);
@@ -279,24 +253,14 @@ template <int DIM> void FixWheelTrack::contacts(bool update_history)
   const double *radius = atom->radius;
   const int *type = atom->type, *mask = atom->mask;
   const double dt = update->dt;
+  double **hist = asphalt_dem::peratom_store(store);
   const auto &surf = rig.surfaces();
   double local[rig::Reactions::COUNT] = {};
   asphalt_dem::Extreme inside{0.0, 0, 0};    // the deepest centre inside a surface
-  // the early-out for the atoms far from every surface (most of a sample): the active
-  // surfaces' bounding boxes, then the contacts only of the atoms near one
-  // (an inactive surface gets an empty box: every atom is clear of it)
-  double lo[rig::NSURF][3], hi[rig::NSURF][3];
-  for (int s = 0; s < rig::NSURF; s++) {
-    surf[s]->bounds(lo[s], hi[s]);
-    if (!rig.active(s)) lo[s][0] = lo[s][1] = rig::kInf;
-  }
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double R = radius[i], px = x[i][0], py = x[i][1];
-    bool clear = true;
-    for (int s = 0; s < rig::NSURF; s++)
-      clear = clear && (px - hi[s][0] >= R || lo[s][0] - px >= R || py - hi[s][1] >= R || lo[s][1] - py >= R);
-    if (clear) {
+    const double R = radius[i];
+    if (rig.clear(x[i], R)) {    // most of a sample: far from every surface
       if (update_history)
         for (int k = 0; k < NH; k++) hist[i][k] = 0.0;
       continue;
@@ -339,19 +303,8 @@ template <int DIM> void FixWheelTrack::contacts(bool update_history)
    gauge_y -+ band (edges[0] = leftmost x, edges[1] = rightmost x; +-inf if none). */
 void FixWheelTrack::measure_gauges(double edges[2])
 {
-  double **x = atom->x;
-  const double *radius = atom->radius;
-  const double gy = rig.geometry.gauge_y, band = rig.settings.gauge_band;
-  double lo[2] = {rig::kInf, rig::kInf}, glo[2];
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
-    const double R = radius[i];
-    const double dy = std::max(0.0, std::fabs(x[i][1] - gy) - band);
-    if (dy >= R) continue;
-    const double half = std::sqrt(R * R - dy * dy);
-    lo[0] = std::min(lo[0], x[i][0] - half);
-    lo[1] = std::min(lo[1], -(x[i][0] + half));
-  }
+  double lo[2], glo[2];
+  rig::local_outline(particles(), rig.geometry.gauge_y, rig.settings.gauge_band, lo);
   MPI_Allreduce(lo, glo, 2, MPI_DOUBLE, MPI_MIN, world);
   edges[0] = glo[0];
   edges[1] = -glo[1];
@@ -359,9 +312,7 @@ void FixWheelTrack::measure_gauges(double edges[2])
 
 double FixWheelTrack::compute_vector(int n)
 {
-  const bool gauge = (n == rig::GAUGE_LEFT || n == rig::GAUGE_RIGHT) ? rig.full
-      : (n == rig::OUTLINE_LEFT || n == rig::OUTLINE_RIGHT) && rig.geometry_set;
-  if (gauge && gauge_step != update->ntimestep) {    // collective: called on every rank
+  if (rig.measurable(n) && gauge_step != update->ntimestep) {    // collective: called on every rank
     measure_gauges(gauge_now);
     gauge_step = update->ntimestep;
   }
@@ -384,70 +335,10 @@ void FixWheelTrack::restart(char *buf)
 {
   const auto *list = reinterpret_cast<const double *>(buf);
   try {
-    const bool had_geometry = rig.unpack(list, (int) list[0] == 1 ? 23 : 26);
+    const bool had_geometry = rig.unpack(list);
     const std::string msg = had_geometry ? rig::restart_geometry_warning(rig.settings, rig.geometry) : "";
     if (!msg.empty() && comm->me == 0) error->warning(FLERR, msg);
   } catch (rig::KeywordError &e) {
     error->all(FLERR, e.what());
   }
-}
-
-/* ---- per-atom tangential history (as fix wall/gran: migrates, sorts, restarts) ---- */
-
-void FixWheelTrack::grow_arrays(int nmax)
-{
-  memory->grow(hist, nmax, rig::NSURF * nhist, "wheel/track:hist");
-}
-
-void FixWheelTrack::copy_arrays(int i, int j, int /*delflag*/)
-{
-  for (int k = 0; k < rig::NSURF * nhist; k++) hist[j][k] = hist[i][k];
-}
-
-void FixWheelTrack::set_arrays(int i)
-{
-  for (int k = 0; k < rig::NSURF * nhist; k++) hist[i][k] = 0.0;
-}
-
-int FixWheelTrack::pack_exchange(int i, double *buf)
-{
-  for (int k = 0; k < rig::NSURF * nhist; k++) buf[k] = hist[i][k];
-  return rig::NSURF * nhist;
-}
-
-int FixWheelTrack::unpack_exchange(int nlocal, double *buf)
-{
-  for (int k = 0; k < rig::NSURF * nhist; k++) hist[nlocal][k] = buf[k];
-  return rig::NSURF * nhist;
-}
-
-int FixWheelTrack::pack_restart(int i, double *buf)
-{
-  buf[0] = rig::NSURF * nhist + 1;    // the count, including itself (other fixes skip by it)
-  for (int k = 0; k < rig::NSURF * nhist; k++) buf[1 + k] = hist[i][k];
-  return rig::NSURF * nhist + 1;
-}
-
-void FixWheelTrack::unpack_restart(int nlocal, int nth)
-{
-  double **extra = atom->extra;
-  int m = 0;
-  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  for (int k = 0; k < rig::NSURF * nhist; k++) hist[nlocal][k] = extra[nlocal][m++];
-}
-
-int FixWheelTrack::size_restart(int /*nlocal*/)
-{
-  return rig::NSURF * nhist + 1;
-}
-
-int FixWheelTrack::maxsize_restart()
-{
-  return rig::NSURF * nhist + 1;
-}
-
-double FixWheelTrack::memory_usage()
-{
-  return (double) atom->nmax * rig::NSURF * nhist * sizeof(double);
 }

@@ -1,9 +1,7 @@
-/* asphalt-dem: fix wheel/track -- the (modified) wheel-tracking rig of the seed
-   (seed section 2, section 3.3, Figs. 1, 6, 7): bottom plate, optional lateral walls,
-   a rigid rectangular wheel under load control, and what the laboratory measures.
-   A thin adapter: the rig's settings, geometry, surfaces, load program and outputs
-   are the LAMMPS-free src/rig; each particle-surface contact is vepd::Contact (WALL
-   kind).  2D only for now.  See docs/commands/fix_wheel_track.md. */
+/* asphalt-dem: fix wheel/track -- the (modified) wheel-tracking rig of the seed (section 2,
+   section 3.3, Figs. 1, 6, 7), a thin adapter of the LAMMPS-free src/rig (settings,
+   geometry, surfaces, load program, outputs); each particle-surface contact is
+   vepd::Contact (WALL kind).  2D for now.  See docs/commands/fix_wheel_track.md. */
 
 #ifndef ASPHALT_FIX_WHEEL_TRACK_H
 #define ASPHALT_FIX_WHEEL_TRACK_H
@@ -13,7 +11,6 @@
 #include "rig/wheel_track.h"
 #include "vepd/contact.h"
 
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,16 +30,8 @@ class FixWheelTrack : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
-  void grow_arrays(int) override;
-  void copy_arrays(int, int, int) override;
+  void post_constructor() override;
   void set_arrays(int) override;
-  int pack_exchange(int, double *) override;
-  int unpack_exchange(int, double *) override;
-  int pack_restart(int, double *) override;
-  void unpack_restart(int, int) override;
-  int size_restart(int) override;
-  int maxsize_restart() override;
-  double memory_usage() override;
 
  private:
   rig::RigSettings settings;
@@ -56,7 +45,7 @@ class FixWheelTrack : public Fix {
   bigint gauge_step;
   double gauge_now[2];
   int nhist;               // history doubles per surface (vepd::Contact's WALL layout)
-  double **hist;           // per atom: NSURF * nhist
+  class Fix *store;        // per atom NSURF * nhist (LAMMPS migrates, sorts, restarts it)
 
   int parse_file_arguments(int narg, char **arg);
   std::vector<int> output_var;    // the output variables' indices (init)
@@ -67,6 +56,7 @@ class FixWheelTrack : public Fix {
   void check_overlaps();
   template <int DIM> void contacts(bool update_history);
   void measure_gauges(double edges[2]);
+  rig::LocalParticles particles() const;
 };
 
 }    // namespace LAMMPS_NS

@@ -22,6 +22,16 @@
 #include "neigh_request.h"
 #endif
 
+// LAMMPS 2022 split fix STORE into STORE/GLOBAL and STORE/ATOM (the header tells which)
+#if __has_include("fix_store_atom.h")
+#include "fix_store_atom.h"
+#define ASPHALT_PERATOM_STORE LAMMPS_NS::FixStoreAtom
+#else
+#include "fix_store.h"
+#define ASPHALT_PERATOM_STORE LAMMPS_NS::FixStore
+#endif
+#include <string>
+
 namespace asphalt_dem {
 
 // A half neighbour list with per-atom size cut-offs (radius_i + radius_j + skin) and
@@ -57,6 +67,23 @@ inline void reverse_comm_pair(LAMMPS_NS::Comm *comm, LAMMPS_NS::Pair *pair)
 inline bool host_has_fix_style(LAMMPS_NS::LAMMPS *lmp, const char *name)
 {
   return lmp->modify->fix_map->count(name) > 0;
+}
+
+// An internal fix holding n doubles per atom that LAMMPS grows, sorts, migrates and
+// writes to restart files (as fix adapt or compute msd keep theirs); add it from a fix's
+// post_constructor().  The values start at zero; its array moves when it grows, so read
+// peratom_store(fix) each time.
+inline LAMMPS_NS::Fix *add_peratom_store(LAMMPS_NS::LAMMPS *lmp, const std::string &id, int n)
+{
+#if __has_include("fix_store_atom.h")
+  return lmp->modify->add_fix(id + " all STORE/ATOM " + std::to_string(n) + " 0 0 1");
+#else
+  return lmp->modify->add_fix(id + " all STORE peratom 1 " + std::to_string(n));
+#endif
+}
+inline double **peratom_store(LAMMPS_NS::Fix *store)
+{
+  return static_cast<ASPHALT_PERATOM_STORE *>(store)->astore;
 }
 
 // Run a LAMMPS main program body as LAMMPS's own lmp does.  LAMMPS 2023+ reports errors by

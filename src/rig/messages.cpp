@@ -99,4 +99,25 @@ std::string wall_law_disagreement(int type, const std::string& mat, const vepd::
          "materials (the rig takes them from the pair)";
 }
 
+std::string wheel_position_error(const RigGeometry& geo, bool centre_under, double wheel_y, const std::string& group) {
+  if (!centre_under)
+    return "Fix wheel/track: the wheel is not above the sample: no atom of group " + group +
+        " has its centre under the wheel (x in [" + g(geo.wheel_x0(), 6) + ", " + g(geo.wheel_x1(), 6) + "])";
+  if (wheel_y <= geo.plate_y)
+    return "Fix wheel/track: the wheel's bottom y = " + g(wheel_y, 6) + " is not above the plate y = " +
+        g(geo.plate_y, 6);
+  return "";
+}
+
+std::string adopt_thickness(RigSettings& s, double tp) {
+  if (!s.user_thickness) {
+    s.thickness = tp;
+    return "";
+  }
+  if (std::fabs(s.thickness - tp) <= 1e-12 * tp) return "";
+  return "Fix wheel/track: thickness = " + g(s.thickness, 6) + " differs from pair gran/vepd's thickness = " +
+      g(tp, 6) + ": the rig's contacts (kn = 2 E t) and the particles' would model different slabs (omit the "
+      "fix's thickness keyword to use the pair's)";
+}
+
 }  // namespace rig

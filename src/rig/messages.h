@@ -26,6 +26,11 @@ std::string inside_error(std::int64_t tag, int surface, double overlap_radii, st
 // the geometry keywords of a command after read_restart; cmd: the command's settings
 std::string restart_geometry_warning(const RigSettings& cmd, const RigGeometry& from_file);
 // the fix's own wall law of an atom type against the pair's ("" if they agree)
+// The wheel must be above the sample (some centre under it: centre_under) and its bottom
+// above the plate; "" if it is.
+std::string wheel_position_error(const RigGeometry& g, bool centre_under, double wheel_y, const std::string& group);
+// Take the pair's slab thickness unless the fix set its own; a different one is an error.
+std::string adopt_thickness(RigSettings& s, double pair_thickness);
 std::string wall_law_disagreement(int type, const std::string& mat, const vepd::LinearParams& law,
                                   const std::string& file, const std::string& pair_mat,
                                   const vepd::LinearParams& pair_law, const std::string& pair_file);

@@ -7,7 +7,8 @@
 namespace rig {
 
 namespace {
-constexpr int RESTART_VERSION = 2;
+constexpr int RESTART_VERSION = 3;
+constexpr int RESTART_SIZE = 27;
 
 std::string g6(double v) { return Keywords::str(v); }
 }  // namespace
@@ -244,6 +245,10 @@ void WheelTrack::place_wheel() {
   const double V[3] = {0.0, settings.servo_control ? wheel_v : 0.0, 0.0};
   surfaces_[WHEEL]->move_to(c);
   surfaces_[WHEEL]->set_velocity(V);
+  for (int k = 0; k < NSURF; ++k) {
+    surfaces_[k]->bounds(box_lo_[k], box_hi_[k]);
+    if (!active(k)) box_lo_[k][0] = box_lo_[k][1] = kInf;
+  }
 }
 
 void WheelTrack::move_wheel(double dt) {
@@ -336,22 +341,30 @@ double WheelTrack::output(int n, const double gauge_now[2]) const {
   }
 }
 
-// ---- restart: the layout of version 2 ----
+// ---- restart: the layout of version 3 (version, size, ...; the per-atom wall history
+// is not here: the adapter keeps it in a per-atom store LAMMPS restarts itself) ----
 
 std::vector<double> WheelTrack::pack() const {
   const RigGeometry& g = geometry;
-  return {(double) RESTART_VERSION, geometry_set ? 1.0 : 0.0, g.sample_xlo, g.sample_xhi, g.sample_ytop,
-          g.plate_y, g.plate_xlo, g.plate_xhi, g.wall_xlo, g.wall_xhi, g.wheel_x, g.wheel_w, g.wheel_h,
-          g.gauge_y, wheel_y, wheel_v, clock.started ? 1.0 : 0.0, clock.t, y_first, full ? 1.0 : 0.0,
-          y_full, gauge_ref[0], gauge_ref[1], clock.t_base, (double) clock.step_base, clock.dt_base};
+  return {(double) RESTART_VERSION, (double) RESTART_SIZE, geometry_set ? 1.0 : 0.0, g.sample_xlo,
+          g.sample_xhi, g.sample_ytop, g.plate_y, g.plate_xlo, g.plate_xhi, g.wall_xlo, g.wall_xhi, g.wheel_x,
+          g.wheel_w, g.wheel_h, g.gauge_y, wheel_y, wheel_v, clock.started ? 1.0 : 0.0, clock.t, y_first,
+          full ? 1.0 : 0.0, y_full, gauge_ref[0], gauge_ref[1], clock.t_base, (double) clock.step_base,
+          clock.dt_base};
 }
 
-bool WheelTrack::unpack(const double* list, int n) {
-  const int version = n > 0 ? (int) list[0] : 0;
-  if ((version != 1 && version != RESTART_VERSION) || n < (version == 1 ? 23 : 26))
-    throw KeywordError("Fix wheel/track: restart data of version " + std::to_string(version) +
-                       " (this build reads 1 to " + std::to_string(RESTART_VERSION) + ")");
-  int m = 1;
+bool WheelTrack::unpack(const double* list) {
+  const int version = (int) list[0];
+  if (version != RESTART_VERSION)
+    throw KeywordError("Fix wheel/track: this restart file was written by " +
+                       std::string(version < RESTART_VERSION ? "an earlier" : "a newer") +
+                       " build (rig restart data version " + std::to_string(version) + ", this build reads " +
+                       std::to_string(RESTART_VERSION) + ": the wall contacts' history is stored differently); "
+                       "continue it with the build that wrote it, or start again from the data file");
+  if ((int) list[1] != RESTART_SIZE)
+    throw KeywordError("Fix wheel/track: corrupt restart data (" + std::to_string((int) list[1]) + " values, " +
+                       std::to_string(RESTART_SIZE) + " expected)");
+  int m = 2;
   RigGeometry& g = geometry;
   geometry_set = list[m++] != 0.0;
   for (double* v : {&g.sample_xlo, &g.sample_xhi, &g.sample_ytop, &g.plate_y, &g.plate_xlo, &g.plate_xhi,
@@ -364,16 +377,59 @@ bool WheelTrack::unpack(const double* list, int n) {
   y_full = list[m++];
   gauge_ref[0] = list[m++];
   gauge_ref[1] = list[m++];
-  if (version >= 2) {
-    clock.t_base = list[m++];
-    clock.step_base = (std::int64_t) list[m++];
-    clock.dt_base = list[m++];
-  } else {
-    clock.dt_base = -1.0;  // version 1: rebased at the set-up
-  }
+  clock.t_base = list[m++];
+  clock.step_base = (std::int64_t) list[m++];
+  clock.dt_base = list[m++];
   surfaces_.clear();  // rebuilt from the restored geometry
   if (geometry_set) place_wheel();
   return geometry_set;
+}
+
+std::string output_variable(const std::string& id, int n, bool define) {
+  const std::string name = id + "_" + output_names()[n].name;
+  if (!define) return name;
+  return measured_output(n) ? name + " equal f_" + id + "[" + std::to_string(n + 1) + "]" : name + " internal 0.0";
+}
+
+// ---- this rank's part of the reductions over the group's particles ----
+
+void local_extent(const LocalParticles& p, double lo[4], double& count) {
+  for (int k = 0; k < 4; ++k) lo[k] = kInf;
+  count = 0.0;
+  p.each([&](const double* x, double R) {
+    const double e[4] = {x[0] - R, -(x[0] + R), -(x[1] + R), x[1] - R};
+    for (int k = 0; k < 4; ++k) lo[k] = std::min(lo[k], e[k]);
+    count += 1.0;
+  });
+}
+
+void local_wheel_cover(const LocalParticles& p, double wx0, double wx1, double cover[2]) {
+  cover[0] = 0.0;
+  cover[1] = -kInf;
+  p.each([&](const double* x, double R) {
+    if (x[0] >= wx0 && x[0] <= wx1) cover[0] = 1.0;
+    cover[1] = std::max(cover[1], wheel_clearance(x[0], x[1], R, wx0, wx1));
+  });
+}
+
+void local_outline(const LocalParticles& p, double gy, double band, double lo[2]) {
+  lo[0] = lo[1] = kInf;
+  p.each([&](const double* x, double R) {
+    const double dy = std::max(0.0, std::fabs(x[1] - gy) - band);
+    if (dy >= R) return;
+    const double half = std::sqrt(R * R - dy * dy);
+    lo[0] = std::min(lo[0], x[0] - half);
+    lo[1] = std::min(lo[1], -(x[0] + half));
+  });
+}
+
+void WheelTrack::local_start_overlaps(const LocalParticles& p, double worst[NSURF]) const {
+  for (int s = 0; s < NSURF; ++s) worst[s] = 0.0;
+  p.each([&](const double* x, double R) {
+    SurfaceContact sc;
+    for (int s = 0; s < NSURF; ++s)
+      if (active(s) && surfaces_[s]->contact(x, R, sc)) worst[s] = std::max(worst[s], sc.overlap / R);
+  });
 }
 
 }  // namespace rig

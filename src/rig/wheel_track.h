@@ -63,6 +63,27 @@ RigGeometry lay_out(const RigSettings& s, const SampleExtent& e);
 // reach into the wheel's x range [wx0, wx1]; raised past the round-off of Box::contact.
 double wheel_clearance(double x, double y, double R, double wx0, double wx1);
 
+// This rank's particles of the rig's group, as LAMMPS stores them (the adapter's view).
+struct LocalParticles {
+  int n = 0;
+  double* const* x = nullptr;
+  const double* radius = nullptr;
+  const int* mask = nullptr;
+  int bit = 0;
+  template <class F> void each(F f) const {
+    for (int i = 0; i < n; ++i)
+      if (mask[i] & bit) f(x[i], radius[i]);
+  }
+};
+// This rank's part of a reduction (the adapter combines the ranks' with MPI):
+// the extent {min(x - R), -max(x + R), -max(y + R), min(y - R)} (MIN) and the count (SUM);
+void local_extent(const LocalParticles& p, double lo[4], double& count);
+// {1 if a centre is under the wheel's x range [wx0, wx1], the lowest wheel bottom that
+// clears every particle} (MAX);
+void local_wheel_cover(const LocalParticles& p, double wx0, double wx1, double cover[2]);
+// the outline at the gauge height gy +- band: {leftmost edge, -rightmost edge} (MIN).
+void local_outline(const LocalParticles& p, double gy, double band, double lo[2]);
+
 // The reactions of one step, summed over the atoms (identical on every rank after the
 // adapter's sum); forces on the slab of thickness t.
 struct Reactions {
@@ -91,6 +112,9 @@ struct OutputName {
   const char* what;
 };
 const std::array<OutputName, NOUT>& output_names();
+// Output n as the LAMMPS variable <fix ID>_<name>: its name, or (define) the command
+// that defines it (measured outputs: equal-style f_ID[n + 1]; the others internal).
+std::string output_variable(const std::string& fix_id, int n, bool define);
 // the outputs that measure the atoms (the gauges, the outlines): computed when read
 inline bool measured_output(int n) {
   return n == GAUGE_LEFT || n == GAUGE_RIGHT || n == OUTLINE_LEFT || n == OUTLINE_RIGHT;
@@ -121,6 +145,15 @@ class WheelTrack {
   // the surfaces at the wheel's current position and velocity (2D boxes)
   const std::vector<std::unique_ptr<Surface>>& surfaces() const { return surfaces_; }
   bool active(int s) const { return s != LEFT && s != RIGHT ? true : settings.confined; }
+  // The early-out for the many particles far from every surface: true if the disk (p, R)
+  // is further than R from every active surface's bounding box (2D; set by place_wheel).
+  bool clear(const double p[3], double R) const {
+    bool c = true;
+    for (int s = 0; s < NSURF; ++s)
+      c = c && (p[0] - box_hi_[s][0] >= R || box_lo_[s][0] - p[0] >= R || p[1] - box_hi_[s][1] >= R ||
+                box_lo_[s][1] - p[1] >= R);
+    return c;
+  }
   void place_wheel();
   // one step: move the wheel (servo control), before the contacts
   void move_wheel(double dt);
@@ -128,15 +161,23 @@ class WheelTrack {
   StepEvents after_contacts(std::int64_t step, double dt);
   // at a run's set-up
   void setup(std::int64_t step, double dt);
+  // whether output n is measured from the atoms now (the gauges after the full load, the
+  // outlines once the geometry is laid out)
+  bool measurable(int n) const {
+    return (n == GAUGE_LEFT || n == GAUGE_RIGHT) ? full : measured_output(n) && geometry_set;
+  }
   // outputs other than the gauges' (those need the atoms: the adapter measures them)
   double output(int n, const double gauge_now[2]) const;
-  // the global restart record (version 2: + the loading clock's base)
+  // the global restart record (version, size, geometry, the wheel's and the clock's state)
   std::vector<double> pack() const;
-  // throws KeywordError on an unknown version; returns true if the record had geometry
-  bool unpack(const double* list, int n);
+  // throws KeywordError on another version or size; returns true if the record had geometry
+  bool unpack(const double* list);
+  // this rank's worst start overlap / R per surface (the adapter takes the MAX over ranks)
+  void local_start_overlaps(const struct LocalParticles& p, double worst[NSURF]) const;
 
  private:
   std::vector<std::unique_ptr<Surface>> surfaces_;
+  double box_lo_[NSURF][3] = {}, box_hi_[NSURF][3] = {};  // an inactive surface's box is empty
 };
 
 }  // namespace rig

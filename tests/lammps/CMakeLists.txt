@@ -246,6 +246,9 @@ if(ASPHALT_LAMMPS_VERSION STREQUAL "20210929")
   deck_error(vepd.error.old_restart in.vepd_old_restart
     "ERROR: Pair gran/vepd: the restart file was written by another version of asphalt-dem, whose per-contact history has another layout \\(before layout 2; this build reads layout 2\\)"
     -var restartfile ${CMAKE_CURRENT_SOURCE_DIR}/decks/old_layout_vepd.restart)
+  deck_error(wheel.error.old_restart in.wheel_old_restart
+    "ERROR: Fix wheel/track: this restart file was written by an earlier build \\(rig restart data version 2, this build reads 3: the wall contacts' history is stored differently\\); continue it with the build that wrote it, or start again from the data file"
+    -var restartfile ${CMAKE_CURRENT_SOURCE_DIR}/decks/old_layout_wheel.restart -var potdir ${PROJECT_SOURCE_DIR}/potentials)
 endif()
 # a run whose manifest cannot be written stops (shell itself only warns)
 add_test(NAME scene.error.manifest

@@ -280,13 +280,52 @@ TEST(WheelTrack, RestartRecordRoundTrip) {
   a.full = true, a.y_full = 0.049, a.y_first = 0.0499, a.gauge_ref[0] = -0.11, a.gauge_ref[1] = 0.11;
   const std::vector<double> rec = a.pack();
   WheelTrack b;
-  EXPECT_TRUE(b.unpack(rec.data(), (int) rec.size()));
+  EXPECT_TRUE(b.unpack(rec.data()));
   EXPECT_EQ(b.pack(), rec);
   const double none[2] = {0.0, 0.0};
   for (int n = 0; n < NOUT; n++) EXPECT_DOUBLE_EQ(b.output(n, none), a.output(n, none)) << output_names()[n].name;
   EXPECT_DOUBLE_EQ(b.output(RUT_FULL, none), 0.049 - 0.05);
-  const double bad[1] = {7.0};
-  EXPECT_THROW(b.unpack(bad, 1), KeywordError);
+  const double newer[2] = {7.0, 27.0}, older[2] = {2.0, 26.0};
+  EXPECT_THROW(b.unpack(newer), KeywordError);
+  try {
+    b.unpack(older);
+    ADD_FAILURE() << "a version-2 record was read";
+  } catch (KeywordError& e) {
+    EXPECT_NE(std::string(e.what()).find("an earlier build"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("start again from the data file"), std::string::npos) << e.what();
+  }
+  std::vector<double> cut = rec;
+  cut[1] = 20.0;
+  EXPECT_THROW(b.unpack(cut.data()), KeywordError);
+}
+
+// The adapter's per-rank reductions: only the group's particles, edges and chords exact.
+TEST(WheelTrack, LocalReductions) {
+  double xy[4][3] = {{0.0, 0.01, 0}, {0.02, 0.03, 0}, {-0.05, 0.0, 0}, {0.04, 0.011, 0}};
+  double* x[4] = {xy[0], xy[1], xy[2], xy[3]};
+  const double R[4] = {0.001, 0.002, 0.003, 0.0015};
+  const int mask[4] = {1, 1, 2, 1};  // the third is not in the group
+  const LocalParticles p{4, x, R, mask, 1};
+  double lo[4], count;
+  local_extent(p, lo, count);
+  EXPECT_EQ(count, 3.0);
+  EXPECT_DOUBLE_EQ(lo[0], -0.001);            // min(x - R)
+  EXPECT_DOUBLE_EQ(-lo[1], 0.0415);           // max(x + R)
+  EXPECT_DOUBLE_EQ(-lo[2], 0.032);            // max(y + R)
+  EXPECT_DOUBLE_EQ(lo[3], 0.009);             // min(y - R)
+  double cover[2];
+  local_wheel_cover(p, 0.015, 0.025, cover);  // only the second centre is under it
+  EXPECT_EQ(cover[0], 1.0);
+  EXPECT_GE(cover[1], 0.032);
+  EXPECT_LT(cover[1], 0.032 + 1e-15);
+  local_wheel_cover(p, 0.005, 0.0055, cover);  // no centre under it, the first reaches in
+  EXPECT_EQ(cover[0], 0.0);
+  double out[2];
+  local_outline(p, 0.0105, 0.0, out);  // chords at y = 0.0105: half = sqrt(R^2 - dy^2)
+  EXPECT_NEAR(out[0], 0.0 - std::sqrt(1e-6 - 0.25e-6), 1e-15);
+  EXPECT_NEAR(-out[1], 0.04 + std::sqrt(2.25e-6 - 0.25e-6), 1e-15);
+  local_outline(p, 0.1, 0.0, out);     // nobody at that height
+  EXPECT_EQ(out[0], kInf);
 }
 
 }  // namespace
