@@ -249,6 +249,10 @@ void WheelTrack::place_wheel() {
     surfaces_[k]->bounds(box_lo_[k], box_hi_[k]);
     if (!active(k)) box_lo_[k][0] = box_lo_[k][1] = kInf;
   }
+  free_lo_[0] = settings.confined ? g.wall_xlo : -kInf;
+  free_hi_[0] = settings.confined ? g.wall_xhi : kInf;
+  free_lo_[1] = g.plate_y;
+  free_hi_[1] = wheel_y;
 }
 
 void WheelTrack::move_wheel(double dt) {

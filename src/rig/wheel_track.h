@@ -148,6 +148,10 @@ class WheelTrack {
   // The early-out for the many particles far from every surface: true if the disk (p, R)
   // is further than R from every active surface's bounding box (2D; set by place_wheel).
   bool clear(const double p[3], double R) const {
+    // most particles: inside the free box between the plate, the walls and the wheel's
+    // bottom (4 comparisons), clear of every surface
+    if (p[1] - free_lo_[1] >= R && free_hi_[1] - p[1] >= R && p[0] - free_lo_[0] >= R && free_hi_[0] - p[0] >= R)
+      return true;
     bool c = true;
     for (int s = 0; s < NSURF; ++s)
       c = c && (p[0] - box_hi_[s][0] >= R || box_lo_[s][0] - p[0] >= R || p[1] - box_hi_[s][1] >= R ||
@@ -178,6 +182,7 @@ class WheelTrack {
  private:
   std::vector<std::unique_ptr<Surface>> surfaces_;
   double box_lo_[NSURF][3] = {}, box_hi_[NSURF][3] = {};  // an inactive surface's box is empty
+  double free_lo_[2] = {}, free_hi_[2] = {};  // x: the walls (+-inf unconfined), y: the plate, the wheel's bottom
 };
 
 }  // namespace rig

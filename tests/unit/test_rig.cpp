@@ -299,6 +299,41 @@ TEST(WheelTrack, RestartRecordRoundTrip) {
   EXPECT_THROW(b.unpack(cut.data()), KeywordError);
 }
 
+// The early-out never skips a particle that touches an active surface, and skips the
+// interior ones (confined and unconfined).
+TEST(WheelTrack, ClearNeverSkipsAContact) {
+  for (bool confined : {true, false}) {
+    RigSettings st;
+    st.confined = confined;
+    WheelTrack r(st);
+    RigGeometry g;
+    g.plate_y = 0.0, g.plate_xlo = -0.12, g.plate_xhi = 0.12, g.wall_xlo = -0.1, g.wall_xhi = 0.1;
+    g.wheel_x = 0.0, g.wheel_w = 0.05, g.wheel_h = 0.05;
+    r.set_geometry(g, 0.05);
+    const double mid[3] = {0.0, 0.025, 0.0};
+    EXPECT_TRUE(r.clear(mid, 0.002));
+    int touching = 0, skipped = 0;
+    unsigned seed = 12345u;
+    auto uni = [&seed](double a, double b) {
+      seed = seed * 1664525u + 1013904223u;
+      return a + (b - a) * (seed >> 8) / double(1u << 24);
+    };
+    for (int n = 0; n < 200000; ++n) {
+      const double p[3] = {uni(-0.13, 0.13), uni(-0.005, 0.11), 0.0}, R = uni(0.001, 0.006);
+      bool contact = false;
+      SurfaceContact sc;
+      for (int s = 0; s < NSURF; ++s) contact = contact || (r.active(s) && r.surfaces()[s]->contact(p, R, sc));
+      touching += contact;
+      if (r.clear(p, R)) {
+        ++skipped;
+        ASSERT_FALSE(contact) << "confined " << confined << " p = " << p[0] << " " << p[1] << " R = " << R;
+      }
+    }
+    EXPECT_GT(touching, 1000);
+    EXPECT_GT(skipped, 50000);
+  }
+}
+
 // The adapter's per-rank reductions: only the group's particles, edges and chords exact.
 TEST(WheelTrack, LocalReductions) {
   double xy[4][3] = {{0.0, 0.01, 0}, {0.02, 0.03, 0}, {-0.05, 0.0, 0}, {0.04, 0.011, 0}};

@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""Benchmark: the same scene deck run by two builds, back to back (alternating), so that
+the machine's drift hits both alike.  Reports the best and median 'Loop time' per step
+and, with --callgrind, the instructions of one short run of each (repeatable on a
+shared machine).  Not a test: it prints a markdown table to paste into docs/performance.md.
+
+  bench/compare_builds.py --a OLD_CHECKOUT --b NEW_CHECKOUT [--scene confined]
+      [--sample FILE] [--steps 10000] [--repeat 5] [--callgrind 300] [-- extra -var args]
+
+A checkout is a source tree with its build in build/ (build/lmp, examples/, potentials/);
+each build runs its own deck (examples/<scene>/in.<scene>), so a deck-syntax change
+between the two does not matter.  The time step is fixed (--dt) so both run the same
+number of steps."""
+
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import tempfile
+
+
+def run_deck(checkout, scene, sample, steps, dt, extra, valgrind=None):
+    deck_dir = os.path.join(checkout, "examples", scene)
+    lmp = os.path.join(checkout, "build", "lmp")
+    with tempfile.TemporaryDirectory() as d:
+        cmd = [lmp, "-in", f"in.{scene}", "-log", "none", "-nocite", "-var", "sample", os.path.abspath(sample),
+               "-var", "time", repr(steps * dt), "-var", "dt", repr(dt), "-var", "every", str(max(steps, 1000)),
+               "-var", "prefix", os.path.join(d, "out")] + extra
+        if valgrind:
+            out = os.path.join(d, "cg.out")
+            cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}"] + cmd
+        res = subprocess.run(cmd, cwd=deck_dir, capture_output=True, text=True)
+        if res.returncode != 0:
+            raise SystemExit(f"{' '.join(cmd)} failed:\n{res.stdout[-2000:]}\n{res.stderr[-2000:]}")
+        if valgrind:
+            with open(out) as f:
+                total = re.search(r"^summary:\s*(\d+)", f.read(), re.M) or None
+            return int(total.group(1))
+        loops = re.findall(r"Loop time of (\S+) on \d+ procs for (\d+) steps", res.stdout)
+        # the longest run of the deck is the loading run
+        t, n = max(((float(a), int(b)) for a, b in loops), key=lambda x: x[1])
+        return t / n
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--a", required=True, help="checkout of the reference build")
+    p.add_argument("--b", required=True, help="checkout of the build to compare")
+    p.add_argument("--scene", default="confined")
+    p.add_argument("--sample", required=True, help="data file (tools/make_sample.py)")
+    p.add_argument("--steps", type=int, default=10000)
+    p.add_argument("--dt", type=float, default=5.46e-5)
+    p.add_argument("--repeat", type=int, default=5)
+    p.add_argument("--callgrind", type=int, default=0, help="steps of a callgrind run of each (0: none)")
+    p.add_argument("extra", nargs="*", help="more deck arguments, e.g. -var mscale 1000")
+    a = p.parse_args()
+    times = {"a": [], "b": []}
+    for r in range(a.repeat):
+        for key in ("a", "b") if r % 2 == 0 else ("b", "a"):
+            times[key].append(run_deck(getattr(a, key), a.scene, a.sample, a.steps, a.dt, a.extra))
+            print(f"# run {r + 1} {key}: {times[key][-1] * 1e6:.1f} us/step", flush=True)
+    rows = [("best of %d, us/step" % a.repeat, min), ("median, us/step", statistics.median)]
+    print(f"\n| {a.scene}, {a.steps} steps, dt {a.dt:g} | a | b | b/a |\n|---|---|---|---|")
+    for label, f in rows:
+        ta, tb = f(times["a"]) * 1e6, f(times["b"]) * 1e6
+        print(f"| {label} | {ta:.1f} | {tb:.1f} | {tb / ta:.3f} |")
+    if a.callgrind:
+        ia = run_deck(a.a, a.scene, a.sample, a.callgrind, a.dt, a.extra, valgrind=True)
+        ib = run_deck(a.b, a.scene, a.sample, a.callgrind, a.dt, a.extra, valgrind=True)
+        print(f"| instructions, {a.callgrind} steps + set-up (callgrind) | {ia / 1e6:.1f} M | {ib / 1e6:.1f} M "
+              f"| {ib / ia:.3f} |")
+    print(f"\na = {os.path.abspath(a.a)}, b = {os.path.abspath(a.b)}")
+
+
+if __name__ == "__main__":
+    main()
