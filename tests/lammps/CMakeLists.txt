@@ -250,6 +250,13 @@ if(ASPHALT_LAMMPS_VERSION STREQUAL "20210929")
     "ERROR: Fix wheel/track: this restart file was written by an earlier build \\(rig restart data version 2, this build reads 3: the wall contacts' history is stored differently\\); continue it with the build that wrote it, or start again from the data file"
     -var restartfile ${CMAKE_CURRENT_SOURCE_DIR}/decks/old_layout_wheel.restart -var potdir ${PROJECT_SOURCE_DIR}/potentials)
 endif()
+# a negative gravity (once "automatic") is refused
+add_test(NAME scene.error.gravity
+         COMMAND lmp -in in.unconfined -var sample ${CMAKE_CURRENT_SOURCE_DIR}/regression/sample_60x25_s1.data
+                 -var time 0.0005 -var gravity -1 -log none -nocite
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/examples/unconfined)
+set_tests_properties(scene.error.gravity PROPERTIES LABELS "error"
+  PASS_REGULAR_EXPRESSION "ERROR: gravity = -1 must be >= 0 \\(m/s\\^2 on the real masses; 0: no weight\\)")
 # a run whose manifest cannot be written stops (shell itself only warns)
 add_test(NAME scene.error.manifest
          COMMAND lmp -in in.confined -var sample ${CMAKE_CURRENT_SOURCE_DIR}/regression/sample_60x25_s1.data

@@ -61,7 +61,12 @@ def resume(args, c):
     for k in ("rut_contact", "wheel_force", "wall_left", "wall_right", "intact", "damaged_ve"):
         scale = max(abs(x) for x in a[k]) or 1.0
         worst = max(abs(x - y) for x, y in zip(a[k], b[k]))
-        c.true(f"resumed {k} as uninterrupted ({worst:.3g} of {scale:.3g})", worst <= 1e-9 * scale)
+        # the resumed run equals the uninterrupted one to round-off: identical to 9 digits
+        # for the first 3000 steps, then last-bit differences (the force sums' order after
+        # read_restart re-sorts the atoms) grow by 10 000 steps to 3e-8 of the range for the
+        # rut depth and 4e-7 for a wall force under the sample's weight (1e-9 without it);
+        # a lost history or clock differs by far more (1e-3 and up)
+        c.true(f"resumed {k} as uninterrupted ({worst:.3g} of {scale:.3g})", worst <= 1e-6 * scale)
     c.true("the resumed part moved on", b["rut_contact"][-1] > b["rut_contact"][len(b["step"]) // 2])
     if not args.keep:
         shutil.rmtree(work, ignore_errors=True)
@@ -184,9 +189,9 @@ def weight(sample, rho=2650.0, g=9.81):
 
 
 def gravity(args, c):
-    """Cyclic loading has gravity by default, the real weight at any density scaling: while
-    the load is off, the plate carries the sample's weight (it stays on the plate). Static
-    loading has none, and -var gravity 0 turns it off."""
+    """Gravity is on by default, the real weight at any density scaling, with cyclic and
+    static loading alike: while the load is off, the plate carries the sample's weight (it
+    stays on the plate); -var gravity 0 turns it off."""
     work = tempfile.mkdtemp(prefix="asphalt-scene-gravity-")
     sample = make_sample(args, work)
     W = weight(sample)
@@ -202,12 +207,17 @@ def gravity(args, c):
     c.true("cyclic, load off: the sample stays on the plate", len(rest) > 10 and min(rest) > 0.5 * W)
     c.true("the wheel carried the pulse", max(d["wheel_force"]) > 0.9 * 700.0)
     run_deck(args, "unconfined", work, 1, sample, "stat", time="0.001")
+    with open(os.path.join(work, "stat.log")) as f:
+        m = re.search(r"^fix grav all gravity ([0-9][0-9.eE+-]*) vector 0 -1 0", f.read(), re.M)
+    c.true("static: gravity 9.81 by default (real masses here)", m is not None and abs(float(m.group(1)) - 9.81) < 1e-12)
     run_deck(args, "unconfined", work, 1, sample, "off", time="0.001",
              extra=("-var", "loading", "cyclic", "-var", "gravity", "0", "-var", "mscale", "1000"))
-    for prefix in ("stat", "off"):
+    run_deck(args, "unconfined", work, 1, sample, "statoff", time="0.001", extra=("-var", "gravity", "0"))
+    for prefix in ("stat", "off", "statoff"):
         with open(os.path.join(work, prefix + ".log")) as f:
             text = f.read()
-        c.true(f"{prefix}: no gravity", re.search(r"^fix grav ", text, re.M) is None)
+        if prefix != "stat":
+            c.true(f"{prefix}: no gravity", re.search(r"^fix grav ", text, re.M) is None)
         # the default density scaling (1000) is too large for cyclic loading: the deck says so
         c.true(f"{prefix}: the cyclic warning only with cyclic loading at mscale > 100",
                (re.search(r"^WARNING: cyclic loading with density scaling 1000", text, re.M) is not None)
@@ -235,8 +245,9 @@ def scene(args, c, name):
     worst = max(abs(a - b) for a, b in zip(s["rut_contact"], p["rut_contact"]))
     # round-off (summation order across ranks) grows: slowly in the confined mould, faster
     # on the free sides of the unconfined sample, where contacts switch between sticking
-    # and sliding (measured: equal to 9 digits at 3 ms, 2e-4 relative after 20 ms)
-    tol = 1e-6 if name == "confined" else 1e-3
+    # and sliding (measured: equal to 9 digits at 3 ms, 2e-4 relative after 20 ms); with
+    # the sample's weight on (issue 17) the confined one differs by 1e-6 after 20 ms
+    tol = 1e-5 if name == "confined" else 1e-3
     c.true(f"2 ranks: the same rut-depth history ({worst:.3g} m of {scale:.3g} m, tolerance {tol:g})",
            worst <= tol * scale)
     c.true("2 ranks: the same bond counts", s["intact"] == p["intact"] and s["broken"] == p["broken"])
