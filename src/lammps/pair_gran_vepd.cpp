@@ -504,7 +504,13 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
       constexpr auto PAIR = vepd::Contact::PAIR;
       c->compute_kind<DIM, PAIR>(hist, g, c->constants_of<DIM, PAIR>(g.Ri, g.Rj), {v[i], omega[i]},
                                  {v[j], omega[j]}, dt, history_update, res, &stats);
-      if (res.bond_ran) account_bond(i, j, *c, hist, g, res.bond);
+      if (res.bond_ran) {
+        // a bond broken in compression at a gap pushes until r >= r0 (vepd::Contact::
+        // begin_friction): keep r0 within the neighbour list's reach (never binds for a
+        // realistic set; the cap would cut that force)
+        if (res.bond.just_broken) c->cap_reach(hist, g, eval_max_gap);
+        account_bond(i, j, *c, hist, g, res.bond);
+      }
 
       const bool jforce = newton_pair || j < nlocal;
       for (int k = 0; k < DIM; k++) f[i][k] += res.f[k];
@@ -699,7 +705,12 @@ void PairGranVepd::read_restart(FILE *fp)
 // The restart record starts with a tag and the per-contact history layout's version, so a
 // file of another layout is refused instead of misread (files before the tag began with
 // gap_fraction >= 0; version 2: the layout of vepd::Contact, the linear spring in the
-// bond's Layout::lin slot).
+// bond's Layout::lin slot).  A broken bond's Layout::RREF slot holds r0, the distance its
+// linear law pushes from, set at the break for a continuous force (vepd::Contact::
+// begin_friction); same slots and sizes, so still version 2.  A version-2 file of a build
+// before that holds the bonding distance there, read as r0: the same contact unless the
+// bond was made at a gap (r_ref > R_i + R_j), whose broken contact then pushes from r_ref
+// instead of R_i + R_j.
 static constexpr double RESTART_TAG = -4.0e7 - 14.0;
 static constexpr int HISTORY_LAYOUT = 2;
 

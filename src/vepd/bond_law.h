@@ -59,6 +59,12 @@ struct BondOutput {
   bool nonconverged = false;  // the fallback was used (counted in Stats::nonconverged)
   bool broken = false;        // the bond is broken after this step (stresses are 0)
   bool just_broken = false;   // it broke in this step
+  // Only when just_broken (stale otherwise: the hot path does not write them): the
+  // stresses the bond would have carried in the breaking step, sigma_ve + sigma_ep
+  // (Eqs. 19-20) before they were zeroed.  vepd::Contact starts the linear law from them
+  // (Eq. 21: F = sigma A_c), so that a break is continuous (docs/vepd-core.md, "Break").
+  double sig_n_at_break = 0.0;
+  double sig_s_at_break[3] = {0.0, 0.0, 0.0};
 };
 
 // Offsets into the state array.
@@ -89,7 +95,9 @@ struct Layout {
   int ns = 1, narms = 0;
   bool dve_on = false;
   static constexpr int FLAG = 0;  // 0 = not a bond, 1 = intact bond, 2 = broken bond
-  static constexpr int RREF = 1;  // reference centre distance (adapter's; untouched by update)
+  static constexpr int RREF = 1;  // reference centre distance (adapter's; untouched by update).
+                                  // After a break (FLAG 2) vepd::Contact reuses it for r0, the
+                                  // distance at which the broken contact's linear law starts to push
   static constexpr int UN = 2;    // u_n: normal displacement since bond creation [m]
   static constexpr int EN = 3;    // e_n = u_n - u_p^n: elastic normal displacement of the EP spring [m]
   static constexpr int KAPN = 4;  // kappa_n = sum |du_p^n| [m]
@@ -373,7 +381,13 @@ void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const d
   if (yep <= L.p_.break_eps || dve >= L.Dbreak_ || st[Layout::UN] > L.p_.break_distance) {
     st[Layout::FLAG] = 2.0;
     const double dep = out.d_ep;
+    // the step's stresses (Eqs. 7, 19, 20), which the linear law takes over
+    const double sn_break = out.ve_n + out.ep_n;
+    double ss_break[NS];
+    for (int j = 0; j < NS; ++j) ss_break[j] = out.ve_s[j] + out.ep_s[j];
     out = BondOutput{};
+    out.sig_n_at_break = sn_break;
+    for (int j = 0; j < NS; ++j) out.sig_s_at_break[j] = ss_break[j];
     out.d_ep = dep;
     out.d_ve = dve;
     out.broken = out.just_broken = true;

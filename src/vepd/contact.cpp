@@ -1,6 +1,9 @@
 // vepd/contact.cpp -- see contact.h.
 #include "vepd/contact.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "vepd/timestep.h"
 
 namespace vepd {
@@ -33,6 +36,38 @@ Contact::Contact(Kind kind, int dim, int id, const LinearParams& linear, const V
   for (int k = 0; k < 3; ++k) signs_[BOND + Layout::ES + k] = -1.0;
   for (int a = 0; a < lay.narms; ++a)
     for (int k = 1; k <= 3; ++k) signs_[BOND + lay.arm(a) + k] = -1.0;
+}
+
+// The break (docs/vepd-core.md, "Break: continuous transition to friction").  The bond's
+// state is dead once it has broken (FLAG 2; BondLaw never reads it again), so its RREF
+// slot -- read from now on only by linear_overlap(), pair_geometry() and cap_reach() --
+// is reused for r0: no slot is added and the history keeps its size (HISTORY_LAYOUT 2).
+void Contact::begin_friction(double* hist, const ContactGeometry& g, const ContactConstants& c,
+                             const BondOutput& bo) const {
+  const LinearStiffness k = linear_.stiffness(c.L, c.Ac);  // Eqs. 22-23 times A_c
+  double* st = hist + BOND;
+  const double fn = -c.Ac * bo.sig_n_at_break;  // Eq. 21; > 0 compression (tension positive in sigma)
+  // tension: the bonding distance capped at R_i + R_j (where a broken bond touches again), or r
+  const double reach = std::min(g.Ri + g.Rj, st[Layout::RREF]);
+  const double r0 = fn > 0.0 ? g.r + fn / k.kn : std::min(g.r, reach);
+  st[Layout::RREF] = r0;
+  // the linear law's F_s = -kt h (LinearLaw): h = A_c sigma_s / kt gives the bond's shear
+  // force -A_c sigma_s (2D: along t, as the bond's; 3D: the bond's sigma_s is in the
+  // current contact plane), capped at mu F_n of the linear law
+  const int ns = this->ns();
+  double* h = hist + lin_;
+  double f2 = 0.0;
+  for (int j = 0; j < ns; ++j) {
+    const double fs = c.Ac * bo.sig_s_at_break[j];
+    f2 += fs * fs;
+    h[j] = fs / k.kt;
+  }
+  const double fscrit = linear_.params().mu * std::max(0.0, k.kn * (r0 - g.r));
+  const double f = std::sqrt(f2);
+  if (f > fscrit) {
+    const double s = f > 0.0 ? fscrit / f : 0.0;
+    for (int j = 0; j < ns; ++j) h[j] *= s;
+  }
 }
 
 bool Contact::evaluate(const double* hist, const ContactGeometry& g, ContactResult& res) const {

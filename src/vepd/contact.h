@@ -11,7 +11,10 @@
 // History layout (doubles, history_size()), owned here:
 //   PAIR: [CAT][bond state of BondLaw (its Layout, lin spring included)]
 //         CAT = category id + 1 (0: empty slot); a linear-only category keeps its
-//         shear spring at BOND + 0 .. ns-1.
+//         shear spring at BOND + 0 .. ns-1.  Once the bond has broken, its state is dead
+//         but for FLAG (2), the lin spring and BOND + Layout::RREF, which then holds r0,
+//         the distance from which the broken contact's linear law pushes (set at the
+//         break so that the force is continuous: begin_friction()).
 //   WALL: [linear shear spring (ns)].
 // transfer_history() gives the history seen from j (3D shear vectors flip sign).
 //
@@ -125,6 +128,7 @@ class Contact {
   }
   // PAIR: false if the two neither touch nor are bonded (then nothing acts and the
   // history should be cleared); the square root only for those that act.
+  static double sq(double x) { return x * x; }
   template <int DIM>
   static double distance_sq(const double* xi, const double* xj) {
     const double delx = xi[0] - xj[0], dely = xi[1] - xj[1];
@@ -139,7 +143,11 @@ class Contact {
     const double rsq = delx * delx + dely * dely + delz * delz;
     const double radsum = Ri + Rj;
     g.intact = intact(hist);
-    if (!g.intact && rsq >= radsum * radsum) return false;
+    // apart (r >= R_i + R_j) and not bonded: nothing acts.  A broken bond acts until
+    // r >= max(R_i + R_j, r0): r0 > R_i + R_j when it broke in compression at a gap
+    // (bonds form up to a gap), and its linear law pushes until it has unloaded
+    if (!g.intact && rsq >= radsum * radsum && !(was_bond(hist) && rsq < sq(hist[BOND + Layout::RREF])))
+      return false;
     g.r = std::sqrt(rsq);
     const double rinv = 1.0 / g.r;
     g.n[0] = delx * rinv;
@@ -159,14 +167,33 @@ class Contact {
     g.Ri = Ri;
     return g;
   }
-  // The linear law's overlap.  A broken bond's faces touch again at its bonding distance
-  // r_ref if the bond was made overlapped (packing overlaps are stress-free in a bond):
-  // measured from R_i + R_j instead, the pair would be hit by k_n (R_i + R_j - r_ref) the
-  // step it breaks.  The memory ends when the disks separate (r >= R_i + R_j).
+  // The linear law's overlap.  A broken bond's linear law pushes from r0 (stored in the
+  // dead bond's RREF slot, see begin_friction()): r0 - r.  In tension r0 is the bonding
+  // distance r_ref capped at R_i + R_j (a bond made at a packing overlap is stress-free
+  // there, and its faces touch again at r_ref, not at R_i + R_j), or r if nearer; in
+  // compression r0 = r + F_n/k_n of the breaking step.  The memory ends when the disks
+  // separate, r >= max(R_i + R_j, r0) (pair_geometry).
   double linear_overlap(const double* hist, const ContactGeometry& g) const {
     if (kind_ == WALL || !was_bond(hist)) return g.overlap;
-    const double radsum = g.Ri + g.Rj;
-    return std::min(radsum, hist[BOND + Layout::RREF]) - g.r;
+    return hist[BOND + Layout::RREF] - g.r;
+  }
+  // The start of a broken contact's friction, in the step its bond breaks (bo.just_broken):
+  // r0 and the linear law's shear spring such that the linear law's forces equal the
+  // bond's forces of that step (Eq. 21, F = sigma A_c), the shear capped by Coulomb,
+  // |F_s| <= mu F_n.  Compressive bond force F_n > 0: r0 = r + F_n/k_n; in tension (the
+  // linear law cannot pull) r0 = min(r, r_ref, R_i + R_j): zero force, touching again at
+  // the bonding distance.  Out of line: the break is rare (docs/vepd-core.md, "Break").
+  void begin_friction(double* hist, const ContactGeometry& g, const ContactConstants& c,
+                      const BondOutput& bo) const;
+  // A broken contact that reaches beyond touching (r0 > R_i + R_j) must stay in the
+  // neighbour list (pairs within R_i + R_j + skin): the pair caps r0 at R_i + R_j +
+  // max_gap (never needed for a realistic set: F_n/k_n is far below a skin).  True if capped.
+  bool cap_reach(double* hist, const ContactGeometry& g, double max_gap) const {
+    if (!was_bond(hist)) return false;
+    double& r0 = hist[BOND + Layout::RREF];
+    if (!(r0 > g.Ri + g.Rj + max_gap)) return false;
+    r0 = g.Ri + g.Rj + max_gap;
+    return true;
   }
 
   // ---- one step (update = true) or the forces of the stored state (update = false:
@@ -266,7 +293,10 @@ inline void Contact::compute_kind(double* hist, const ContactGeometry& g, const 
     }
     res.bond_ran = true;
     if (bo.broken) {
-      for (int k = 0; k < 3; ++k) dus[k] = 0.0;  // from now on the linear law; its spring starts at zero
+      // from now on the linear law: this step's forces are the bond's (begin_friction),
+      // no further slip is added to its spring in this step
+      for (int k = 0; k < 3; ++k) dus[k] = 0.0;
+      if (bo.just_broken) begin_friction(hist, g, c, bo);
     } else {
       // Eq. 21: F = sigma A_c; tension positive pulls i towards j
       linear = false;
