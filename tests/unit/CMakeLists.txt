@@ -7,6 +7,7 @@ add_executable(vepd_unit_tests
   test_ep_return.cpp
   test_linear.cpp
   test_contact.cpp
+  test_contact_break.cpp
   test_rig.cpp
   test_geometry3d.cpp
   test_timestep.cpp
