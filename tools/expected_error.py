@@ -5,13 +5,15 @@ written by tools/accuracy_study.py).  examples/common/wheel_tracking.in calls it
 end of every run:
 
   expected_error.py --scene confined --mscale 1e4 --dt 1.8e-4 --critical 3.7e-4 [--time 600]
-                    [--loading cyclic]
+                    [--loading cyclic] [--law 2] [--gravity 9.81]
 
 --critical is the packing's guaranteed-stable time step at the run's density scaling
 (pair gran/vepd, compute pair gran/vepd [1]).  The settings match a studied run when the
 density scaling is the same and the time step, as a fraction of the critical estimate,
 is at most the studied one; between two studied scalings the larger one bounds the
-error.  Anything else is outside the studied range, and the tool says so."""
+error.  Anything else is outside the studied range, and the tool says so.  A study made
+with another contact-law version (compute pair gran/vepd value 3) or another gravity
+applies to no run: then no estimate is given."""
 
 import argparse
 import json
@@ -54,6 +56,8 @@ def main(argv=None):
     p.add_argument("--critical", type=float, required=True)
     p.add_argument("--time", type=float, default=None, help="the run's loading time (s)")
     p.add_argument("--loading", default="static", choices=("static", "cyclic"))
+    p.add_argument("--law", type=float, default=None, help="the run's contact-law version (vepd::kLawVersion)")
+    p.add_argument("--gravity", type=float, default=None, help="the run's gravity (m/s^2 on the real masses)")
     p.add_argument("--study", default=None,
                    help="default: tools/accuracy/<scene>.json, cyclic: tools/accuracy/<scene>_cyclic.json")
     p.add_argument("--out", default=None,
@@ -69,6 +73,19 @@ def main(argv=None):
     return 0
 
 
+def physics_mismatch(study, a, cyclic):
+    """Why the study does not apply to this run's physics, or "".  A study without the
+    keys predates them: contact law 1, and gravity only with cyclic loading (the decks'
+    defaults then)."""
+    law = int(study.get("law_version", 1))
+    gravity = float(study.get("gravity", 9.81 if cyclic else 0.0))
+    if a.law is not None and int(round(a.law)) != law:
+        return f"the study was made with contact-law version {law}, this run uses version {int(round(a.law))}"
+    if a.gravity is not None and abs(a.gravity - gravity) > 1e-9 * max(1.0, gravity):
+        return f"the study was made with gravity {gravity:g} m/s^2, this run uses {a.gravity:g}"
+    return ""
+
+
 def report(a):
     cyclic = a.loading == "cyclic"
     path = a.study or os.path.join(HERE, "accuracy", f"{a.scene}{'_cyclic' if cyclic else ''}.json")
@@ -82,6 +99,9 @@ def report(a):
     with open(path) as f:
         study = json.load(f)
     where = f"{study['scene']}, {study['sample']}, {study['time']:g} s of loading"
+    mismatch = physics_mismatch(study, a, cyclic)
+    if mismatch:
+        return f"{head}: no estimate applies: {mismatch} (study: {where}; docs/accuracy.md)"
     row, how = estimate(study, a.mscale, frac)
     if row is None:
         return f"{head}: outside the studied range ({how}; study: {where})"

@@ -42,10 +42,12 @@ PairGranVepd::PairGranVepd(LAMMPS *lmp) :
   single_enable = 1;
   static_assert(vepd::ParticleStiffness::SIZE >= NATOM, "reverse communication buffer");
   // compute pair gran/vepd: [1] the packing's guaranteed-stable time step, [2] its
-  // stability limit, both from the last run's set-up (summed over ranks: rank 0 holds them)
-  nextra = 2;
+  // stability limit, both from the last run's set-up, [3] the contact law's version
+  // (summed over ranks: rank 0 holds them)
+  nextra = 3;
   pvector = new double[nextra];
   pvector[0] = pvector[1] = 0.0;
+  pvector[2] = comm->me == 0 ? vepd::kLawVersion : 0;
   comm_reverse = vepd::ParticleStiffness::SIZE;
   single_extra = 10;
   svector = new double[single_extra];

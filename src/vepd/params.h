@@ -14,6 +14,13 @@
 
 namespace vepd {
 
+// The contact law's version: every change of the physics (not of speed or layout) bumps
+// it, so that a result can say which law made it (compute pair gran/vepd value 3, the
+// expected-error report, the accuracy study's tables).
+//   1: issues 1-16 (the broken contact's linear law measured from the bonding distance)
+//   2: issue 17 (the break is continuous: the linear law starts at the bond's force)
+constexpr int kLawVersion = 2;
+
 // Thrown by the constructors of the laws; what() names the parameter and the rule.
 class ParameterError : public std::invalid_argument {
  public:

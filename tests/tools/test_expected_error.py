@@ -62,6 +62,29 @@ with tempfile.TemporaryDirectory() as d:
     check("--out writes the line as a LAMMPS print", open(out).read().strip() == f'print "{o.strip()}"')
     o = run(1e4, 0.5, crit=0)
     check("no critical estimate: says so", "no estimate" in o)
+    # the physics must be the study's: the contact law's version and gravity
+    lawed = dict(study, law_version=2, gravity=9.81)
+    lpath = os.path.join(d, "lawed.json")
+    with open(lpath, "w") as f:
+        json.dump(lawed, f)
+
+    def run_law(law, gravity, path=lpath):
+        r = subprocess.run([sys.executable, TOOL, "--scene", "confined", "--study", path, "--mscale", "1e4",
+                            "--dt", "0.5", "--critical", "1", "--law", str(law), "--gravity", str(gravity)],
+                           capture_output=True, text=True)
+        check(f"law/gravity: exit 0 ({r.stderr.strip()})", r.returncode == 0)
+        return r.stdout
+    o = run_law(2, 9.81)
+    check("the study's law and gravity: studied", "(studied;" in o)
+    o = run_law(3, 9.81)
+    check("another law version: no estimate applies, says which",
+          "no estimate applies: the study was made with contact-law version 2, this run uses version 3" in o
+          and "within" not in o)
+    o = run_law(2, 0)
+    check("another gravity: no estimate applies", "no estimate applies: the study was made with gravity 9.81" in o)
+    o = run_law(2, 0, path=path)
+    check("a study without the keys is law 1: a law-2 run gets no estimate",
+          "contact-law version 1, this run uses version 2" in o)
     # cyclic loading: the per-pass peak error of a cyclic study
     cyc = dict(study, runs=[dict(row(1, 0.5, 0.0), peak_max=0.0, peak_passes=5),
                             dict(row(10, 0.5, 0.7), peak_max=0.003, peak_passes=5), row(100, 0.5, 0.9)])
