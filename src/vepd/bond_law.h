@@ -211,8 +211,11 @@ void ep_advance(const EpConst& c, double k, double ks, int maxdepth, double& en,
     for (int j = 0; j < NS; ++j) es[j] = es_tr[j];
     return;
   }
-  const double r = yield_residual(c, ep_sigma_n(k, en_tr, y), ks * y * q_tr, y);
-  if (r <= c.rtol) {  // elastic: F <= tol and sigma_n <= b
+  const double sn_tr = ep_sigma_n(k, en_tr, y), ss_tr = ks * y * q_tr;
+  // the cheap test first (most bonds, most steps); only a trial near or outside the
+  // surface pays for the normalised residual
+  if (ep_strictly_inside(c, sn_tr, ss_tr, y) || yield_residual(c, sn_tr, ss_tr, y) <= c.rtol) {
+    // elastic: F <= tol and sigma_n <= b
     en = en_tr;
     for (int j = 0; j < NS; ++j) es[j] = es_tr[j];
     return;
@@ -275,9 +278,25 @@ inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn,
     const double dxb = (x > 0.0) ? B * xb / x * dX : 0.0;
     return Eval{D - D0 - dtT * xb, 1.0 - dtT * dxb};
   };
+  const double ftol = 4e-16 * std::fmax(hi, 1e-300);
+  // dt T is small in practice (1e-7 to 1e-6): Newton from D0 reaches the solver's own
+  // tolerance in one or two steps.  A step is kept only inside the bracket and when its
+  // residual shows it; otherwise (a kink of X crossed, a large dt T) the safeguarded
+  // solve below.
+  {
+    double D = D0, dg = 1.0 - dtT * B * pw(X0) / X0 * dX0, gD = -inc0;  // g(D0), g'(D0)
+    for (int k = 0; k < 2; ++k) {
+      const double Dn = D - gD / dg;
+      if (!(Dn > D0 && Dn <= hi)) break;
+      const Eval e = g(Dn);
+      iters += 1;
+      if (std::fabs(e.f) <= ftol) return std::fmin(Dn, 1.0);
+      D = Dn, gD = e.f, dg = e.df;
+    }
+  }
   const double glo = -inc0, ghi = g(hi).f;
   if (ghi <= 0.0) return std::fmin(hi, 1.0);
-  auto S = bracket_solve(g, D0, hi, glo, ghi, 4e-16 * std::fmax(hi, 1e-300), 200);
+  auto S = bracket_solve(g, D0, hi, glo, ghi, ftol, 200);
   iters += S.iters;
   double D = S.x;
   if (D < D0) D = D0;

@@ -71,6 +71,16 @@ inline double yield_residual(const EpConst& c, double sn, double ss, double y) {
   return detail::ratio(sA, cc) + 2.0 * c.t * (sA / den) * ((sn - b) / den);
 }
 
+// Strictly inside the yield surface (Eq. 14) and below the apex, by a squared test
+// without a square root or a division: (beta sigma_s)^2 + (c0t y)^2 <= (C0 y - t sigma_n)^2
+// implies yield_residual <= 0.  False says nothing (near the surface, or beyond the
+// range where the squares are exact enough): ask yield_residual.
+inline bool ep_strictly_inside(const EpConst& c, double sn, double ss, double y) {
+  const double rhs = c.C0 * y - sn * c.t, bss = c.beta * ss, cc = c.c0t * y;
+  return sn <= c.s0t * y && cc > 0.0 && rhs > 1e-150 && rhs < 1e150 && bss < 1e150 &&
+         bss * bss + cc * cc <= rhs * rhs;
+}
+
 inline double ep_sigma_n(double k, double en, double y) { return en > 0.0 ? k * y * en : k * en; }
 
 enum class EpKind : int { Elastic = 0, Smooth = 1, Apex = 2, Fallback = 3, Collapse = 4 };

@@ -253,3 +253,28 @@ TEST(YieldResidual, ContinuationBeyondTheApexIsC1AndPositive) {
 }
 
 }  // namespace
+
+// The elastic fast path: whatever the squared test calls strictly inside has a
+// residual <= 0; and it catches most points of the elastic domain (else it buys nothing).
+TEST(YieldResidual, StrictlyInsideImpliesAdmissible) {
+  const BondLaw law(vt::ep_only(), 2, 1e-6);
+  const EpConst& c = law.ep_;
+  unsigned seed = 99u;
+  auto uni = [&seed](double a, double b) {
+    seed = seed * 1664525u + 1013904223u;
+    return a + (b - a) * (seed >> 8) / double(1u << 24);
+  };
+  int inside = 0, admissible = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double y = k % 7 == 0 ? 1.0 : std::pow(10.0, uni(-12.0, 0.0));
+    const double sn = uni(-5.0, 1.5) * c.C0 * y, ss = uni(0.0, 3.0) * c.C0 * y;
+    const double r = yield_residual(c, sn, ss, y);
+    admissible += r <= 0.0;
+    if (ep_strictly_inside(c, sn, ss, y)) {
+      ++inside;
+      ASSERT_LE(r, 0.0) << "sn " << sn << " ss " << ss << " y " << y;
+    }
+  }
+  EXPECT_GT(inside, 0.95 * admissible);
+  EXPECT_FALSE(ep_strictly_inside(c, 0.0, 0.0, 0.0));  // y = 0: no cohesion, ask the residual
+}

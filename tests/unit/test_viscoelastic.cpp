@@ -313,3 +313,49 @@ TEST(VeDamage, PowerOfTheDamageLawMatchesPow) {
     for (double x : {1e-12, 0.3, 1.0, 2.7, 1e6}) EXPECT_NEAR(p(x), std::pow(x, B), 4e-16 * std::pow(x, B)) << B << " " << x;
   }
 }
+
+// The backward-Euler step of Eq. 11 (D1 = D0 + dt T X(D1)^B) against a long-double
+// bisection, over the range of dt T where the Newton shortcut is taken (1e-8..1e-5)
+// and beyond it (1e-3..10: the safeguarded solve), with both arms above or one below
+// the threshold: the same root to the solver's tolerance.
+TEST(VeDamage, StepIsTheBackwardEulerRoot) {
+  unsigned seed = 7u;
+  auto uni = [&seed](double a, double b) {
+    seed = seed * 1664525u + 1013904223u;
+    return a + (b - a) * (seed >> 8) / double(1u << 24);
+  };
+  int shortcut = 0, n = 0;
+  for (double B : {1.5, 1.0, 2.0, 1.7}) {
+    const PowerB pw(B);
+    for (double dtT : {1e-8, 1e-7, 1e-6, 1e-5, 1e-3, 0.1, 10.0}) {
+      for (int k = 0; k < 300; ++k, ++n) {
+        const double D0 = k % 5 == 0 ? 0.0 : uni(0.0, 0.9);
+        const double Pn = uni(0.0, 30.0), Ps = k % 3 == 0 ? 0.0 : uni(0.0, 30.0);
+        if (!((1.0 - D0) * std::max(Pn, Ps) > 1.0)) continue;
+        auto g = [&](long double D) {
+          const long double y = 1.0L - D;
+          long double x = 0.0L;
+          if (y * Pn > 1.0L) x += y * Pn - 1.0L;
+          if (y * Ps > 1.0L) x += y * Ps - 1.0L;
+          return D - D0 - dtT * (x > 0.0L ? std::pow(x, (long double) B) : 0.0L);
+        };
+        // g(D0) = -dt T X(D0)^B < 0 and g(D*) = D* - D0 > 0 at D* = 1 - 1/max(Pn, Ps)
+        long double lo = D0, hi = 1.0L - 1.0L / std::max(Pn, Ps);
+        for (int it = 0; it < 200; ++it) {
+          const long double m = 0.5L * (lo + hi);
+          (g(m) > 0.0L ? hi : lo) = m;
+        }
+        int iters = 0;
+        const double D1 = detail::ve_damage_step(D0, dtT, pw, Pn, Ps, iters);
+        shortcut += iters <= 2;
+        // X = (1 - D) P - 1 carries a rounding error of about 4e-16 P: the root is known
+        // to dt T B X^(B-1) times that (the problem's conditioning), besides 4e-15 D
+        const double P = std::max(Pn, Ps), X0 = (1.0 - D0) * P - 1.0;
+        const double noise = dtT * B * std::pow(std::max(X0, 1e-3), B - 1.0) * 4e-16 * P;
+        EXPECT_NEAR(D1, (double) lo, 4e-15 * (double) lo + 4.0 * noise)
+            << "B " << B << " dtT " << dtT << " D0 " << D0 << " Pn " << Pn << " Ps " << Ps;
+      }
+    }
+  }
+  EXPECT_GT(shortcut, n / 4);
+}
