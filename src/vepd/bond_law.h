@@ -78,6 +78,18 @@ struct PowerB {
     for (int k = 0; k < 6; ++k)
       if (b == known[k]) kind = k + 1;
   }
+  // x^B and its slope B x^(B-1), x > 0 (the VE-damage Newton step needs both)
+  double with_slope(double x, double& slope) const {
+    switch (kind) {
+      case 1: slope = 1.0; return x;
+      case 2: slope = 2.0 * x; return x * x;
+      case 3: slope = 3.0 * x * x; return x * x * x;
+      case 4: { const double r = std::sqrt(x); slope = 0.5 / r; return r; }
+      case 5: { const double r = std::sqrt(x); slope = 1.5 * r; return x * r; }
+      case 6: { const double r = std::sqrt(x); slope = 2.5 * x * r; return x * x * r; }
+      default: { const double v = std::pow(x, B); slope = B * v / x; return v; }
+    }
+  }
   double operator()(double x) const {  // x > 0
     switch (kind) {
       case 1: return x;
@@ -254,7 +266,6 @@ void ep_advance(const EpConst& c, double k, double ks, int maxdepth, double& en,
 //   Pn = <S_n>/sigma_max_n, Ps = |S_s|/sigma_max_s.
 // X decreases with D, so the equation has exactly one root in [D0, min(D0 + dt T X(D0)^B, 1 - 1/max P)].
 inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn, double Ps, int& iters) {
-  const double B = pw.B;
   auto X = [&](double D, double& dX) {
     const double y = 1.0 - D;
     double x = 0.0;
@@ -268,15 +279,15 @@ inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn,
   if (!(X0 > 0.0)) return D0;
   const double Pmax = std::fmax(Pn, Ps);
   const double Dstar = 1.0 - 1.0 / Pmax;  // X(Dstar) = 0, Dstar > D0
-  const double inc0 = dtT * pw(X0);
+  double slope0;
+  const double inc0 = dtT * pw.with_slope(X0, slope0);
   double hi = D0 + inc0;
   if (!(hi < Dstar)) hi = Dstar;
   auto g = [&](double D) {
-    double dX;
+    double dX, slope = 0.0;
     const double x = X(D, dX);
-    const double xb = (x > 0.0) ? pw(x) : 0.0;
-    const double dxb = (x > 0.0) ? B * xb / x * dX : 0.0;
-    return Eval{D - D0 - dtT * xb, 1.0 - dtT * dxb};
+    const double xb = (x > 0.0) ? pw.with_slope(x, slope) : 0.0;
+    return Eval{D - D0 - dtT * xb, 1.0 - dtT * slope * dX};
   };
   const double ftol = 4e-16 * std::fmax(hi, 1e-300);
   // dt T is small in practice (1e-7 to 1e-6): Newton from D0 reaches the solver's own
@@ -284,7 +295,7 @@ inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn,
   // residual shows it; otherwise (a kink of X crossed, a large dt T) the safeguarded
   // solve below.
   {
-    double D = D0, dg = 1.0 - dtT * B * pw(X0) / X0 * dX0, gD = -inc0;  // g(D0), g'(D0)
+    double D = D0, dg = 1.0 - dtT * slope0 * dX0, gD = -inc0;  // g(D0), g'(D0)
     for (int k = 0; k < 2; ++k) {
       const double Dn = D - gD / dg;
       if (!(Dn > D0 && Dn <= hi)) break;

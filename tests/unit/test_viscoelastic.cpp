@@ -359,3 +359,14 @@ TEST(VeDamage, StepIsTheBackwardEulerRoot) {
   }
   EXPECT_GT(shortcut, n / 4);
 }
+
+TEST(VeDamage, PowerSlopeIsTheDerivative) {
+  for (double B : {1.0, 2.0, 3.0, 0.5, 1.5, 2.5, 1.7, 0.3}) {
+    const vepd::PowerB p(B);
+    for (double x : {1e-12, 0.3, 1.0, 2.7, 1e6}) {
+      double slope;
+      EXPECT_DOUBLE_EQ(p.with_slope(x, slope), p(x)) << B << " " << x;
+      EXPECT_NEAR(slope, B * std::pow(x, B - 1.0), 4e-15 * B * std::pow(x, B - 1.0)) << B << " " << x;
+    }
+  }
+}
