@@ -704,23 +704,22 @@ void PairGranVepd::read_restart(FILE *fp)
   read_restart_settings(fp);
 }
 
-// The restart record starts with a tag and the per-contact history layout's version, so a
-// file of another layout is refused instead of misread (files before the tag began with
-// gap_fraction >= 0; version 2: the layout of vepd::Contact, the linear spring in the
-// bond's Layout::lin slot).  A broken bond's Layout::RREF slot holds r0, the distance its
-// linear law pushes from, set at the break for a continuous force (vepd::Contact::
-// begin_friction); same slots and sizes, so still version 2.  A version-2 file of a build
-// before that holds the bonding distance there, read as r0: the same contact unless the
-// bond was made at a gap (r_ref > R_i + R_j), whose broken contact then pushes from r_ref
-// instead of R_i + R_j.
+// The restart record starts with a tag, the per-contact history layout's version and the
+// contact law's version, so a file of another layout or law is refused instead of misread
+// or continued with other physics (files before the tag began with gap_fraction >= 0;
+// layout 2: the layout of vepd::Contact, the linear spring in the bond's Layout::lin slot;
+// layout 3: the same slots, a broken bond's Layout::RREF holding r0, the distance its
+// linear law pushes from (vepd::Contact::begin_friction), and the law's version stored).
 static constexpr double RESTART_TAG = -4.0e7 - 14.0;
-static constexpr int HISTORY_LAYOUT = 2;
+static constexpr int HISTORY_LAYOUT = 3;
 
 void PairGranVepd::write_restart_settings(FILE *fp)
 {
   const int nc = (int) created.size();
   fwrite(&RESTART_TAG, sizeof(double), 1, fp);
   fwrite(&HISTORY_LAYOUT, sizeof(int), 1, fp);
+  const int law = vepd::kLawVersion;
+  fwrite(&law, sizeof(int), 1, fp);
   fwrite(&gap_fraction, sizeof(double), 1, fp);
   fwrite(&thickness, sizeof(double), 1, fp);
   fwrite(&break_eps, sizeof(double), 1, fp);
@@ -736,13 +735,15 @@ void PairGranVepd::read_restart_settings(FILE *fp)
 {
   int nc = 0;
   double tag = 0.0;
-  int layout = 0;
+  int layout = 0, law = 0;
   if (comm->me == 0) {
     utils::sfread(FLERR, &tag, sizeof(double), 1, fp, nullptr, error);
     if (tag == RESTART_TAG) utils::sfread(FLERR, &layout, sizeof(int), 1, fp, nullptr, error);
+    if (layout == HISTORY_LAYOUT) utils::sfread(FLERR, &law, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&tag, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&layout, 1, MPI_INT, 0, world);
+  MPI_Bcast(&law, 1, MPI_INT, 0, world);
   if (tag != RESTART_TAG || layout != HISTORY_LAYOUT)
     error->all(FLERR,
                "Pair gran/vepd: the restart file was written by another version of asphalt-dem, whose "
@@ -751,6 +752,12 @@ void PairGranVepd::read_restart_settings(FILE *fp)
                "the data file",
                tag == RESTART_TAG ? fmt::format("layout {}", layout) : std::string("before layout 2"),
                HISTORY_LAYOUT);
+  if (law != vepd::kLawVersion)
+    error->all(FLERR,
+               "Pair gran/vepd: the restart file was written with contact law version {}, this build's is {}: "
+               "continuing it would mix two laws in one run.  Continue it with the build that wrote it, or "
+               "start again from the data file",
+               law, vepd::kLawVersion);
   if (comm->me == 0) {
     utils::sfread(FLERR, &gap_fraction, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &thickness, sizeof(double), 1, fp, nullptr, error);
