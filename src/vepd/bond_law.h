@@ -374,7 +374,19 @@ void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const d
   const double y_old = st[Layout::YEP];
   double yep = y_old;
   EpAcc acc;
-  ep_advance<NS>(L.ep_, k, ks, L.p_.ep_max_depth, en, es, dun, dus, xi, yep, kapn, kaps, acc, 0);
+  {
+    // most bonds, most steps: the trial strictly inside the surface (ep_advance's first
+    // test, inline here without the call)
+    double es_tr[NS], q2 = 0.0;
+    for (int j = 0; j < NS; ++j) { es_tr[j] = es[j] + dus[j]; q2 += es_tr[j] * es_tr[j]; }
+    const double en_tr = en + dun;
+    if (yep > 0.0 && ep_strictly_inside(L.ep_, ep_sigma_n(k, en_tr, yep), ks * yep * std::sqrt(q2), yep)) {
+      en = en_tr;
+      for (int j = 0; j < NS; ++j) es[j] = es_tr[j];
+    } else {
+      ep_advance<NS>(L.ep_, k, ks, L.p_.ep_max_depth, en, es, dun, dus, xi, yep, kapn, kaps, acc, 0);
+    }
+  }
   st[Layout::EN] = en;
   if (acc.returns > 0) {
     if (yep > y_old) yep = y_old;
@@ -398,6 +410,8 @@ void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const d
   out.nonconverged = acc.nonconv;
   if (stats) {
     stats->updates++;
+  }
+  if (stats && (acc.iters > 0 || acc.substeps > 1 || acc.nonconv)) {  // only after a return
     stats->plastic_returns += acc.returns;
     stats->apex_returns += acc.apex;
     stats->ep_iterations += acc.iters;
