@@ -411,7 +411,7 @@ void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const d
   if (stats) {
     stats->updates++;
   }
-  if (stats && (acc.iters > 0 || acc.substeps > 1 || acc.nonconv)) {  // only after a return
+  if (stats && (acc.returns > 0 || acc.iters > 0 || acc.substeps > 1 || acc.nonconv)) {  // only after a return
     stats->plastic_returns += acc.returns;
     stats->apex_returns += acc.apex;
     stats->ep_iterations += acc.iters;
