@@ -4,6 +4,7 @@
 #include "fix_damping_cundall.h"
 
 #include "asphalt_cite.h"
+#include "lmp_checks.h"
 
 #include "atom.h"
 #include "citeme.h"
@@ -117,6 +118,16 @@ int FixDampingCundallAsphalt::setmask()
 
 void FixDampingCundallAsphalt::init()
 {
+  // one local damping per atom: a second would remove the fraction again (issue 15);
+  // LAMMPS's own fix damping/cundall (2023+) counts too
+  double shared = 0.0;
+  const Fix *other = asphalt_dem::other_fix_on_atoms(lmp, this, "^damping/cundall", false, shared);
+  if (other)
+    error->all(FLERR,
+               "Fix damping/cundall: fix {} ({}) damps {:.0f} atom(s) that fix {} ({}) damps too: their "
+               "damping would apply twice; use one damping fix per atom (unfix one of them, or give them "
+               "groups that do not share atoms)",
+               other->id, other->style, shared, id, style);
   if (!scale_var.empty()) {
     scale_ivar = input->variable->find(scale_var.c_str());
     if (scale_ivar < 0)

@@ -6,6 +6,7 @@
 #include "fix_wheel_track.h"
 
 #include "asphalt_cite.h"
+#include "lmp_checks.h"
 #include "lmp_compat.h"
 #include "lmp_parameters.h"
 #include "rig/messages.h"
@@ -132,6 +133,14 @@ void FixWheelTrack::init()
 {
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix wheel/track does not support run_style respa");
+  // one rig: a second one would apply its plate, walls and wheel again (issue 15)
+  double shared = 0.0;
+  const Fix *other = asphalt_dem::other_fix_on_atoms(lmp, this, "^wheel/track$", true, shared);
+  if (other)
+    error->all(FLERR,
+               "Fix wheel/track: fix {} is a second wheel/track rig (this one is fix {}): its plate, walls "
+               "and wheel would act on the sample again; use one fix wheel/track (unfix one of them)",
+               other->id, id);
   init_walls();
   // the output variables' indices (-1: deleted by the deck)
   output_var.assign(rig::NOUT, -1);

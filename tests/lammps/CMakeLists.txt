@@ -270,6 +270,16 @@ add_test(NAME scene.error.manifest
 set_tests_properties(scene.error.manifest PROPERTIES LABELS "error"
   PASS_REGULAR_EXPRESSION "write_manifest: the output folder .*no-such-folder does not exist.*ERROR: tools/write_manifest.py did not write")
 
+# --- issue 15 "Nothing silent": every rule of docs/input-checks.md that it added --------
+# (ctest -L reliability runs them; each test below gets the label at the end of the section)
+set(RELIABILITY_TESTS)
+deck_error(damping.error.second_fix in.damping_error "ERROR: Fix damping/cundall: fix d2 \\(damping/cundall/asphalt\\) damps 1 atom\\(s\\) that fix d \\(damping/cundall\\) damps too" -var case 8)
+deck_error(damping.separate_groups in.damping_error "damping: two fixes on separate atoms run" -var case 9)
+deck_error(wheel.error.second_rig in.wheel_error "ERROR: Fix wheel/track: fix rig2 is a second wheel/track rig \\(this one is fix rig\\)" ${WHEEL_ERR} -var case 26)
+list(APPEND RELIABILITY_TESTS damping.error.second_fix damping.separate_groups wheel.error.second_rig)
+
+set_property(TEST ${RELIABILITY_TESTS} APPEND PROPERTY LABELS reliability)
+
 # the Python checks import tools/asphalt_io.py and tests/lammps/lmptest.py
 get_property(python_tests DIRECTORY PROPERTY TESTS)
 # (appended: some tests set environment variables of their own)
