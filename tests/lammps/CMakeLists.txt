@@ -277,6 +277,36 @@ deck_error(damping.error.second_fix in.damping_error "ERROR: Fix damping/cundall
 deck_error(damping.separate_groups in.damping_error "damping: two fixes on separate atoms run" -var case 9)
 deck_error(wheel.error.second_rig in.wheel_error "ERROR: Fix wheel/track: fix rig2 is a second wheel/track rig \\(this one is fix rig\\)" ${WHEEL_ERR} -var case 26)
 list(APPEND RELIABILITY_TESTS damping.error.second_fix damping.separate_groups wheel.error.second_rig)
+# the scene decks' -var checks at the top of examples/common/wheel_tracking.in: the
+# message names the variable and its range (name suffix, variable, value, message regex)
+function(scene_var_error suffix var value regex)
+  add_test(NAME scene.error.var_${suffix}
+           COMMAND lmp -in in.unconfined -var sample ${CMAKE_CURRENT_SOURCE_DIR}/regression/sample_60x25_s1.data
+                   -var ${var} ${value} -log none -nocite ${ARGN}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/examples/unconfined)
+  set_tests_properties(scene.error.var_${suffix} PROPERTIES LABELS "error;reliability"
+                       PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+scene_var_error(dtfrac_zero dtfrac 0 "ERROR: dtfrac = 0 must be > 0 \\(-var dtfrac")
+scene_var_error(dtfrac_negative dtfrac -0.5 "ERROR: dtfrac = -0.5 must be > 0 \\(-var dtfrac")
+scene_var_error(time_negative time -1 "ERROR: time = -1 must be >= 0 \\(-var time")
+scene_var_error(dt_negative dt -1e-6 "ERROR: dt = -1e-6 must be >= 0 \\(-var dt")
+scene_var_error(every_zero every 0 "ERROR: every = 0 must be a whole number >= 1 \\(-var every")
+scene_var_error(every_fraction every 2.5 "ERROR: every = 2.5 must be a whole number >= 1 \\(-var every")
+scene_var_error(mscale_zero mscale 0 "ERROR: mscale = 0 must be > 0 \\(-var mscale")
+scene_var_error(mscale_negative mscale -10 "ERROR: mscale = -10 must be > 0 \\(-var mscale")
+scene_var_error(rho_zero rho 0 "ERROR: rho = 0 must be > 0 \\(-var rho")
+scene_var_error(load_zero load 0 "ERROR: load = 0 must be > 0 \\(-var load")
+scene_var_error(alpha_range alpha 1.5 "ERROR: alpha = 1.5 must be in \\[0, 1\\] \\(-var alpha")
+scene_var_error(dump_negative dump -10 "ERROR: dump = -10 must be a whole number >= 0 \\(-var dump")
+scene_var_error(frames_fraction frames 1.5 "ERROR: frames = 1.5 must be a whole number >= 0 \\(-var frames")
+scene_var_error(restart_negative restart -1 "ERROR: restart = -1 must be a whole number >= 0 \\(-var restart")
+scene_var_error(stop_rut_negative stop_rut -1 "ERROR: stop_rut = -1 must be >= 0 \\(-var stop_rut")
+scene_var_error(loading_name loading sinus "ERROR: loading = sinus must be static or cyclic \\(-var loading\\)")
+scene_var_error(pulse_name pulse sine "ERROR: pulse = sine must be haversine or square \\(-var pulse\\)")
+scene_var_error(resume_name resume maybe "ERROR: resume = maybe must be yes or no \\(-var resume\\)")
+scene_var_error(dtfrac_above_one dtfrac 2 "WARNING: dtfrac = 2 is above 1" -var time 0
+                -var prefix ${CMAKE_CURRENT_BINARY_DIR}/dtfrac_above_one)
 
 set_property(TEST ${RELIABILITY_TESTS} APPEND PROPERTY LABELS reliability)
 
