@@ -145,6 +145,7 @@ def main(argv=None):
     p.add_argument("--reuse", action="store_true", help="keep complete runs of an earlier study with the same --out")
     p.add_argument("--replot", default=None, help="only redraw the PNG of a study's JSON file (to --out.png)")
     a = p.parse_args(argv)
+    asphalt_io.output_path(a.out + ".json", "--out")    # before hours of runs
     if a.replot:
         with open(a.replot) as f:
             st = json.load(f)

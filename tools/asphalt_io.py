@@ -14,6 +14,8 @@
                                            be; the message names the file and the place
   main(function)                           runs a tool's main(): an InputError ends it with
                                            'tool.py: message' and exit status 1
+  output_path(path, option)                an output file's path, checked before the work:
+                                           its folder exists and is writable (InputError)
   pyplot()                                 matplotlib's pyplot, drawing to files only
   save_figure(fig, path, dpi=110)          lay out, write and close a figure
 
@@ -292,6 +294,21 @@ def main(function):
         return function()
     except InputError as e:
         sys.exit(f"{os.path.basename(sys.argv[0])}: {e}")
+
+
+def output_path(path, option="--out"):
+    """path, once its folder is known to exist and to be writable: a tool checks every
+    output path before its work (a sample packed for minutes, then lost to a missing
+    folder, is the case this is for).  InputError names the option and the folder."""
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise InputError(f"{option} {path}: the output folder {folder} does not exist (create it first: "
+                         f"mkdir -p '{folder}')")
+    if not os.access(folder, os.W_OK):
+        raise InputError(f"{option} {path}: the output folder {folder} is not writable")
+    if os.path.isdir(path):
+        raise InputError(f"{option} {path} is a folder, not a file name")
+    return path
 
 
 def pyplot():

@@ -64,6 +64,9 @@ def main(argv=None):
                    help="also write the line to this file as a LAMMPS print command (the deck includes it, "
                         "so that the line reaches the log)")
     a = p.parse_args(argv)
+    if a.out and not os.path.isdir(os.path.dirname(os.path.abspath(a.out))):
+        sys.exit(f"expected_error.py: --out {a.out}: the output folder {os.path.dirname(os.path.abspath(a.out))} "
+                 f"does not exist")
     line = report(a)
     print(line)
     if a.out:

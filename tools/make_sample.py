@@ -583,7 +583,13 @@ def parse_args(argv):
 def main(argv=None):
     args = parse_args(sys.argv[1:] if argv is None else argv)
     t0 = time.time()
-    # ---- checks before any work
+    # ---- checks before any work: the outputs' folders, then the inputs
+    try:
+        asphalt_io.output_path(args.out, "--out")
+        asphalt_io.output_path((args.report or (args.out[:-5] if args.out.endswith(".data") else args.out))
+                               + ".report.txt", "--report" if args.report else "--out")
+    except asphalt_io.InputError as e:
+        raise SampleError(str(e)) from None
     if args.threshold <= args.dmin:
         raise SampleError(f"sizes below the minimum: the aggregate/mastic threshold {args.threshold * 1e3:g} mm "
                           f"must be above the minimum size --dmin {args.dmin * 1e3:g} mm "

@@ -45,6 +45,8 @@ def main(argv=None):
     p.add_argument("--categories", default=DEFAULT_CATS)
     p.add_argument("--png", default=None)
     a = p.parse_args(argv)
+    if a.png:
+        asphalt_io.output_path(a.png, "--png")
     if not os.path.exists(a.dump):
         sys.exit(f"plot_contacts.py: {a.dump} not found (run the deck with -var dump N)")
     fr = list(asphalt_io.read_dump(a.dump))

@@ -56,6 +56,8 @@ def main(argv=None):
     p.add_argument("--png", default=None, help="default: the dump's name with .displacement.png")
     p.add_argument("--title", default="")
     a = p.parse_args(argv)
+    if a.png:
+        asphalt_io.output_path(a.png, "--png")
     if not os.path.exists(a.dump):
         sys.exit(f"plot_displacement.py: {a.dump} not found (run the deck with -var dump N)")
     fr = [(f.step, f.by_name()) for f in asphalt_io.read_dump(a.dump)]

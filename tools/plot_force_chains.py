@@ -39,6 +39,8 @@ def main(argv=None):
     p.add_argument("--png", default=None, help="default: PREFIX.chains.png")
     p.add_argument("--title", default="")
     a = p.parse_args(argv)
+    if a.png:
+        asphalt_io.output_path(a.png, "--png")
     adump, bdump = a.prefix + ".atoms.dump", a.prefix + ".bonds.dump"
     for f in (adump, bdump):
         if not os.path.exists(f):

@@ -51,6 +51,9 @@ def main():
     p.add_argument("--range", type=float, nargs=2, metavar=("MIN", "MAX"),
                    help="colour range (in the colour bar's unit; default: the frame's range)")
     a = p.parse_args()
+    if a.png and not os.path.isdir(os.path.dirname(os.path.abspath(a.png))):
+        sys.exit(f"render_paraview.py: --png {a.png}: the output folder {os.path.dirname(os.path.abspath(a.png))} "
+                 "does not exist")
 
     parts = {k: frames(os.path.join(a.dir, k + ".pvd")) if k == "particles" or
              os.path.isfile(os.path.join(a.dir, k + ".pvd")) else [] for k in ("particles", "bonds", "rig")}

@@ -1,8 +1,11 @@
 # Tests of the post-processing tools (Debian's python3 with numpy), test_<name>.py each.
-foreach(name asphalt_io flow_number plot_contacts plot_displacement expected_error study_tables plot_force_chains)
+foreach(name asphalt_io flow_number plot_contacts plot_displacement expected_error study_tables plot_force_chains
+             output_paths)
   add_test(NAME tools.${name} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
   set_tests_properties(tools.${name} PROPERTIES LABELS "tools")
 endforeach()
+# issue 15 (docs/input-checks.md)
+set_property(TEST tools.output_paths APPEND PROPERTY LABELS reliability)
 
 # tools/dump2vtk.py and tools/render_paraview.py on a real run of our lmp, read back and
 # rendered by Debian's ParaView (pvpython; rendering under an Xvfb: Debian's ParaView
