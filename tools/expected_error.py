@@ -61,15 +61,17 @@ def main(argv=None):
     p.add_argument("--study", default=None,
                    help="default: tools/accuracy/<scene>.json, cyclic: tools/accuracy/<scene>_cyclic.json")
     p.add_argument("--out", default=None,
-                   help="also write the line to this file as a LAMMPS print command (the deck includes it, "
-                        "so that the line reaches the log)")
+                   help="write the line to this file as a LAMMPS print command instead of to stdout (the deck "
+                        "includes it: LAMMPS prints it to the screen and the log, in order with its own "
+                        "buffered output)")
     a = p.parse_args(argv)
     if a.out and not os.path.isdir(os.path.dirname(os.path.abspath(a.out))):
         sys.exit(f"expected_error.py: --out {a.out}: the output folder {os.path.dirname(os.path.abspath(a.out))} "
                  f"does not exist")
     line = report(a)
-    print(line)
-    if a.out:
+    if not a.out:
+        print(line)
+    else:
         with open(a.out, "w") as f:
             # LAMMPS 2025 parses a printed line again: no quote of either kind inside
             f.write('print "' + line.replace('"', "`").replace("'", "`").replace("$", "") + '"\n')

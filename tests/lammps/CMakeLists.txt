@@ -307,6 +307,8 @@ scene_var_error(pulse_name pulse sine "ERROR: pulse = sine must be haversine or 
 scene_var_error(resume_name resume maybe "ERROR: resume = maybe must be yes or no \\(-var resume\\)")
 scene_var_error(dtfrac_above_one dtfrac 2 "WARNING: dtfrac = 2 is above 1" -var time 0
                 -var prefix ${CMAKE_CURRENT_BINARY_DIR}/dtfrac_above_one)
+# the end-of-run report: once, in order, with stdout a file (item 10)
+deck_check(reliability.report_order check_reliability.py report_order reliability)
 
 set_property(TEST ${RELIABILITY_TESTS} APPEND PROPERTY LABELS reliability)
 

@@ -58,8 +58,12 @@ with tempfile.TemporaryDirectory() as d:
     o = run(100, 2.0e-6, crit=4e-6)
     check("dt as a fraction of the critical estimate", "= 0.5 x the critical estimate" in o and "within 1 %" in o)
     out = os.path.join(d, "e.txt")
-    o = run(1e4, 0.5, out=out)
+    o = run(1e4, 0.5)
+    o_out = run(1e4, 0.5, out=out)
     check("--out writes the line as a LAMMPS print", open(out).read().strip() == f'print "{o.strip()}"')
+    # (issue 15: the deck includes the file; a line of the tool's own on stdout reached
+    # the screen out of order with LAMMPS's buffered output, and twice)
+    check("--out: nothing on stdout", o_out == "")
     o = run(1e4, 0.5, crit=0)
     check("no critical estimate: says so", "no estimate" in o)
     # the physics must be the study's: the contact law's version and gravity

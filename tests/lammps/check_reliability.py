@@ -1,0 +1,65 @@
+"""Issue 15 "Nothing silent": the scene decks and styles on the regression sample
+(tests/lammps/regression/sample_60x25_s1.data): what used to go wrong without a word
+either works or stops with a message that says why (docs/input-checks.md)."""
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import asphalt_io
+import lmptest
+
+ROOT = os.path.abspath(os.path.join(lmptest.HERE, "..", ".."))
+SAMPLE = os.path.join(lmptest.HERE, "regression", "sample_60x25_s1.data")
+
+
+def scene(args, work, prefix, *extra, scene="confined", np=1, time="0.002", stdout=None, check=True):
+    """examples/<scene>/in.<scene> on the regression sample; stdout to a file (as a user's
+    `lmp ... > out.txt`, where LAMMPS buffers its screen output) or captured."""
+    cmd = [] if np == 1 else lmptest.mpi_prefix(args.mpiexec, np)
+    cmd += [*lmptest.shlex.split(args.lmp), "-in", f"in.{scene}", "-var", "sample", SAMPLE, "-var", "time", time,
+            "-var", "prefix", os.path.join(work, prefix), "-log", os.path.join(work, prefix + ".log"), "-nocite",
+            *extra]
+    deck_dir = os.path.join(ROOT, "examples", scene)
+    if stdout:
+        with open(stdout, "w") as out:
+            r = subprocess.run(cmd, cwd=deck_dir, stdout=out, stderr=subprocess.STDOUT, text=True, timeout=900)
+        r.stdout = open(stdout).read()
+    else:
+        r = subprocess.run(cmd, cwd=deck_dir, capture_output=True, text=True, timeout=900)
+        r.stdout += r.stderr
+    if check and r.returncode != 0:
+        sys.stdout.write(r.stdout[-3000:])
+        raise SystemExit(f"FAILED: {' '.join(cmd)}")
+    return r
+
+
+def report_order(args, c):
+    """Item 10: with stdout a file, the end-of-run report is one line of its own, once, in
+    order (after the run, before the closing line); it used to be printed twice, once by
+    the tool itself ahead of LAMMPS's buffered output ("Setexpected error ...")."""
+    work = tempfile.mkdtemp(prefix="asphalt-rel-report-")
+    r = scene(args, work, "out", stdout=os.path.join(work, "screen.txt"))
+    lines = r.stdout.splitlines()
+    hits = [k for k, l in enumerate(lines) if "expected error (docs/accuracy.md)" in l]
+    c.true(f"the report is on the screen once ({len(hits)})", len(hits) == 1)
+    c.true("on a line of its own", all(lines[k].startswith("expected error") for k in hits))
+    done = [k for k, l in enumerate(lines) if l.startswith("wheel-tracking run done")]
+    loop = [k for k, l in enumerate(lines) if l.startswith("Loop time")]
+    c.true("after the run's last output, before the closing line",
+           len(hits) == 1 and len(done) == 1 and loop and loop[-1] < hits[0] < done[0])
+    log = open(os.path.join(work, "out.log")).read().splitlines()
+    c.true("and once in the log", sum(l.startswith("expected error") for l in log) == 1)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {"report_order": report_order}
+
+if __name__ == "__main__":
+    args = lmptest.parse_args()
+    c = lmptest.Checker(f"reliability.{args.case}")
+    CASES[args.case](args, c)
+    c.finish()
