@@ -100,8 +100,8 @@ struct KeySpec {
 };
 
 const std::vector<KeySpec>& specs(Kind k) {
-  static const std::vector<KeySpec> material = {
-      {"density", Arity::Scalar, "particle density [kg/m^3], optional, default 2650"}};
+  // (no keys: 'density' was parsed and ignored until issue 15; it is refused, see below)
+  static const std::vector<KeySpec> material = {};
   static const std::vector<KeySpec> linear = {
       {"E", Arity::Scalar, "effective modulus [Pa], k_n = E/L (Eq. 22)"},
       {"k_ratio", Arity::Scalar, "k_n/k_s (Eq. 23)"},
@@ -394,6 +394,12 @@ class ParameterFileParser {
     const KeySpec* spec = nullptr;
     for (const KeySpec& s : sp)
       if (w == s.name) spec = &s;
+    if (!spec && block_.kind == Kind::Material && w == "density")
+      fail("key 'density' is not part of the format (it was never used): the particle masses come from "
+           "the data file (tools/make_sample.py --density) and, with density scaling, the decks' -var rho; "
+           "delete the line (potentials/README.md)");
+    if (!spec && sp.empty())
+      fail("unknown key " + quote(w) + " in block " + block_.label() + ": this block takes no keys");
     if (!spec) {
       std::vector<std::string> valid;
       for (const KeySpec& s : sp) valid.push_back(s.name);
@@ -512,15 +518,6 @@ class ParameterFileParser {
         Material m;
         m.name = block_.names[0];
         m.line = block_.line;
-        if (const Value* d = block_.get("density")) {
-          m.density = d->numbers[0];
-          if (!(m.density > 0.0)) {
-            std::ostringstream os;
-            os << "density = " << m.density << " kg/m^3 of material " << m.name
-               << " must be > 0 (particle mass = density * volume)";
-            fail(d->line, os.str());
-          }
-        }
         set_.materials_.push_back(m);
         break;
       }

@@ -34,7 +34,6 @@ class ParameterFileError : public std::runtime_error {
 
 struct Material {
   std::string name;
-  double density = 2650.0;  // [kg/m^3]
   int line = 0;             // line of the `material` block
 };
 

@@ -316,7 +316,7 @@ def kratio(args, c):
     P = 70.0
     w = tempfile.mkdtemp(prefix="asphalt-wheel-kratio-")
     with open(os.path.join(w, "kratio.vepd"), "w") as f:
-        f.write("asphalt-dem-parameters 1\nunits si\nmaterial grain\n  density 2650\nend\n"
+        f.write("asphalt-dem-parameters 1\nunits si\nmaterial grain\nend\n"
                 "linear grain grain\n  E 1.0e5\n  k_ratio 2.4\n  mu 0.5\nend\n"
                 "wall grain\n  E 1.0e5\n  k_ratio 0.1\n  mu 0.9\nend\n")
     r = lmptest.Run(args, "in.wheel_kratio", workdir=w).require_ok()

@@ -16,3 +16,10 @@ target_link_libraries(vepd_unit_tests PRIVATE vepd_core rig_core Eigen3::Eigen G
 target_compile_definitions(vepd_unit_tests PRIVATE PARAM_FILES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/param_files" POTENTIALS_DIR="${PROJECT_SOURCE_DIR}/potentials")
 include(GoogleTest)
 gtest_discover_tests(vepd_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# issue 15 "Nothing silent" (docs/input-checks.md): ctest -L reliability (one label only:
+# gtest_discover_tests splits a list of labels)
+add_executable(vepd_reliability_tests test_reliability.cpp)
+target_link_libraries(vepd_reliability_tests PRIVATE vepd_core rig_core GTest::gtest_main)
+target_compile_definitions(vepd_reliability_tests PRIVATE POTENTIALS_DIR="${PROJECT_SOURCE_DIR}/potentials")
+gtest_discover_tests(vepd_reliability_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS reliability)

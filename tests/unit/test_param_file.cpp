@@ -70,8 +70,6 @@ TEST(ParamFileAC10, EveryValueEqualsTheSeedTables) {
   ASSERT_EQ(s.materials().size(), 2u);
   ASSERT_NE(s.material("aggregate"), nullptr);
   ASSERT_NE(s.material("mastic"), nullptr);
-  EXPECT_EQ(s.material("aggregate")->density, 2650.0);  // estimate (scenes.md)
-  EXPECT_EQ(s.material("mastic")->density, 2650.0);
 
   // Table 1: aggregate-aggregate E = 160 MPa, k0n/k0s = 2.4, friction 0.5.
   const LinearParams* aa = s.linear("aggregate", "aggregate");
@@ -154,7 +152,6 @@ TEST(ParamFileValid, MinimalFile) {
   const ParameterSet s = read_parameter_file(fixture("minimal_valid.vepd"));
   ASSERT_EQ(s.materials().size(), 1u);
   EXPECT_EQ(s.materials()[0].name, "grain");
-  EXPECT_EQ(s.materials()[0].density, 2650.0);  // default
   EXPECT_EQ(s.materials()[0].line, 5);
   const LinearParams* l = s.linear("grain", "grain");
   ASSERT_NE(l, nullptr);
@@ -198,8 +195,6 @@ TEST(ParamFileValid, ArmsZero) {
   EXPECT_FALSE(v->ve_damage_on());  // T = 0
   EXPECT_EQ(v->sigma_max_s, 2e3);
   EXPECT_EQ(v->E0, 16e3);
-  EXPECT_EQ(s.material("a")->density, 2000.0);
-  EXPECT_EQ(s.material("b")->density, 2400.5);
   EXPECT_EQ(s.linear("a", "b")->E, 1e8);
 }
 
@@ -217,10 +212,9 @@ TEST(ParamFileValid, ExplicitArmsCountAndNumberForms) {
 TEST(ParamFileValid, CommentsTabsCrlfAndBom) {
   const std::string text =
       "\xEF\xBB\xBF# leading comment\r\n\r\n   # indented comment\r\nasphalt-dem-parameters\t1 # tag\r\n"
-      "units si#no space before the comment\r\nmaterial a # c\r\n\tdensity\t2500\r\nend#c\r\n";
+      "units si#no space before the comment\r\nmaterial a # c\r\n\t# a comment\t2500\r\nend#c\r\n";
   const ParameterSet s = parse_parameter_text(text, "crlf.vepd");
   ASSERT_NE(s.material("a"), nullptr);
-  EXPECT_EQ(s.material("a")->density, 2500.0);
   EXPECT_EQ(s.material("a")->line, 6);
 }
 
@@ -401,10 +395,6 @@ TEST(ParamFileErrors, InvalidVepdPhysicsAtBlockLine) {
   body.replace(body.find("psi 10"), 6, "psi 40");
   expect_text_error(kMats + "linear a b\n" + kLinearBody + "vepd a b\n" + body, 12,
                     {"invalid parameters in block 'vepd a b'", "psi = 40", "phi = 30"});
-}
-
-TEST(ParamFileErrors, NonPositiveDensity) {
-  expect_text_error(kHead + "material a\n  density 0\nend\n", 4, {"density = 0", "must be > 0"});
 }
 
 }  // namespace
