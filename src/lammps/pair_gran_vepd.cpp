@@ -26,16 +26,18 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <unordered_map>
 
 using namespace LAMMPS_NS;
 
 static const char HISTORY_ID[] = "NEIGH_HISTORY_VEPD";
 static const char BROKEN_ID[] = "VEPD_BROKEN";
+static const char TAG_ID[] = "VEPD_TAG";
 
 PairGranVepd::PairGranVepd(LAMMPS *lmp) :
     Pair(lmp), gap_fraction(0.05), thickness(1.0), break_eps(1.0e-3), break_distance(0.0),
     dt_check(2), softening_check(1), size_history(0), bonds_created(0), dt_last(0.0), fix_history(nullptr),
-    fix_broken(nullptr), index_broken(-1), peratom_on(0), nmax_tally(0), tally(nullptr),
+    fix_broken(nullptr), index_broken(-1), index_tag(-1), peratom_on(0), nmax_tally(0), tally(nullptr),
     dimension(3), rcomm_ksum(0), dt_packing(0.0)
 {
   if (lmp->citeme) lmp->citeme->add(asphalt_dem::CITE_SEED);
@@ -252,6 +254,13 @@ void PairGranVepd::init_style()
   index_broken = atom->find_custom("vepd_nbroken", flag, cols);
   if (index_broken < 0 || flag != 1)
     error->all(FLERR, "Pair gran/vepd: per-atom vector vepd_nbroken is missing or not a double");
+  // each atom's ID at the last set-up, moving with the atom (issue 15): the bonds follow
+  // a renumbering (delete_atoms ... compress yes, reset_atom_ids)
+  if (modify->find_fix(TAG_ID) < 0) modify->add_fix(fmt::format("{} all property/atom d_vepd_tag", TAG_ID));
+  index_tag = atom->find_custom("vepd_tag", flag, cols);
+  if (index_tag < 0 || flag != 1)
+    error->all(FLERR, "Pair gran/vepd: per-atom vector vepd_tag is missing or not a double");
+  follow_renumbering();
   // ghosts' tallies go to their owners: the broken-bond counts always, the rest only
   // when compute vepd/atom asks for them
   comm_reverse = vepd::ParticleStiffness::SIZE;    // >= NATOM: the set-up's stability check
@@ -274,6 +283,75 @@ void PairGranVepd::init_style()
   }
   check_timestep();
   check_softening();
+}
+
+namespace {
+// fix neigh/history keeps each atom's partners by their IDs (protected members of
+// LAMMPS 2021 and 2025 alike): reached through pointers to members of a derived class
+struct HistoryAccess : FixNeighHistory {
+  static int *&npartner_of(FixNeighHistory *f) { return f->*(&HistoryAccess::npartner); }
+  static tagint **&partner_of(FixNeighHistory *f) { return f->*(&HistoryAccess::partner); }
+  static double **&values_of(FixNeighHistory *f) { return f->*(&HistoryAccess::valuepartner); }
+  static int dnum_of(FixNeighHistory *f) { return f->*(&HistoryAccess::dnum); }
+};
+}    // namespace
+
+/* The bonds follow the atoms when their IDs change between runs (delete_atoms ...
+   compress yes, reset_atom_ids; issue 15): fix neigh/history keeps each atom's bonded
+   partners by ID, and LAMMPS renumbers the atoms without telling it.  Every atom carries
+   the ID it had at the last set-up (d_vepd_tag); the old -> new map of all atoms renames
+   the partners, and a partner that is no longer there (deleted) is dropped. */
+void PairGranVepd::follow_renumbering()
+{
+  double *const seen = atom->dvector[index_tag];
+  const tagint *const tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  std::vector<tagint> mine;    // old, new of every local atom
+  mine.reserve(2 * nlocal);
+  int changed = 0;
+  for (int i = 0; i < nlocal; i++) {
+    const tagint old = seen[i] > 0.0 ? (tagint) seen[i] : tag[i];    // 0: new atom (or an old restart)
+    changed += old != tag[i];
+    mine.push_back(old);
+    mine.push_back(tag[i]);
+    seen[i] = (double) tag[i];
+  }
+  int changed_all = 0;
+  MPI_Allreduce(&changed, &changed_all, 1, MPI_INT, MPI_SUM, world);
+  if (changed_all == 0 || !fix_history || !bonds_created) return;
+  // every rank gets the whole map
+  const int n = (int) mine.size();
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < comm->nprocs; p++) offsets[p] = offsets[p - 1] + counts[p - 1];
+  std::vector<tagint> all(offsets.back() + counts.back());
+  MPI_Allgatherv(mine.data(), n, MPI_LMP_TAGINT, all.data(), counts.data(), offsets.data(), MPI_LMP_TAGINT, world);
+  std::unordered_map<tagint, tagint> renamed;
+  for (std::size_t k = 0; k + 1 < all.size(); k += 2) renamed[all[k]] = all[k + 1];
+  int *const npartner = HistoryAccess::npartner_of(fix_history);
+  tagint **const partner = HistoryAccess::partner_of(fix_history);
+  double **const values = HistoryAccess::values_of(fix_history);
+  const int dnum = HistoryAccess::dnum_of(fix_history);
+  double dropped = 0.0, dropped_all = 0.0;
+  for (int i = 0; npartner && i < nlocal; i++) {
+    int kept = 0;
+    for (int k = 0; k < npartner[i]; k++) {
+      const auto it = renamed.find(partner[i][k]);
+      if (it == renamed.end()) {
+        dropped += 1.0;
+        continue;
+      }
+      partner[i][kept] = it->second;
+      if (kept != k) std::memmove(&values[i][dnum * kept], &values[i][dnum * k], dnum * sizeof(double));
+      kept++;
+    }
+    npartner[i] = kept;
+  }
+  MPI_Allreduce(&dropped, &dropped_all, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0)
+    utils::logmesg(lmp, "pair gran/vepd: the IDs of {} atom(s) changed since the last run (delete_atoms ... compress "
+                   "yes, reset_atom_ids): their bonds and contacts follow them; {} contact(s) of deleted atoms "
+                   "dropped\n", changed_all, (bigint) dropped_all);
 }
 
 // A softening displacement below the yield displacement makes the EP branch snap back

@@ -114,6 +114,7 @@ class PairGranVepd : public Pair {
   class FixNeighHistory *fix_history;
   class Fix *fix_broken;       // fix property/atom holding d_vepd_nbroken (restart, migration)
   int index_broken;            // its index in atom->dvector
+  int index_tag;               // d_vepd_tag (fix VEPD_TAG): each atom's ID when the pair last set up
   int peratom_on;              // tally intact bonds and damages per atom (compute vepd/atom)
   int nmax_tally;
   double **tally;              // [nmax][NATOM] with A_BROKEN = breaks in this step
@@ -121,6 +122,7 @@ class PairGranVepd : public Pair {
 
   void allocate();
   void build_categories();
+  void follow_renumbering();
   void check_timestep();
   void check_packing_timestep(bool first);
   void report_packing_timestep(double stable, tagint tag_stable, double unstable, tagint tag_unstable,

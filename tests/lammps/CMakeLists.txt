@@ -309,6 +309,8 @@ scene_var_error(dtfrac_above_one dtfrac 2 "WARNING: dtfrac = 2 is above 1" -var 
                 -var prefix ${CMAKE_CURRENT_BINARY_DIR}/dtfrac_above_one)
 # the end-of-run report: once, in order, with stdout a file (item 10)
 deck_check(reliability.report_order check_reliability.py report_order reliability)
+# the bonds follow the atoms when their IDs change (item 1)
+deck_check(reliability.renumber check_reliability.py renumber reliability)
 
 set_property(TEST ${RELIABILITY_TESTS} APPEND PROPERTY LABELS reliability)
 

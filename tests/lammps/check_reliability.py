@@ -56,7 +56,38 @@ def report_order(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
-CASES = {"report_order": report_order}
+def renumber(args, c):
+    """Item 1: after delete_atoms ... compress yes and after reset_atom_ids (the IDs of the
+    atoms change), the intact bonds and every atom's force and torque equal those after
+    delete_atoms ... compress no (atoms matched by position); serial and 2 ranks.  It used to
+    leave 6-7 of 436 bonds, without a word."""
+    work = tempfile.mkdtemp(prefix="asphalt-rel-renumber-")
+    res = {}
+    for mode, np in (("no", 1), ("yes", 1), ("reset", 1), ("yes", 2)):
+        r = lmptest.Run(args, "in.renumber", np=np, workdir=work,
+                        variables={"mode": mode, "out": f"{mode}_{np}", "sample": SAMPLE,
+                                   "potdir": os.path.join(ROOT, "potentials")}).require_ok()
+        line = [l for l in r.stdout.splitlines() if l.startswith("renumber:")][-1].split()
+        frame = asphalt_io.last_frame(os.path.join(work, f"{mode}_{np}.dump"), arrays=False).by_name()
+        atoms = {(round(x, 12), round(y, 12)): (fx, fy, tq)
+                 for x, y, fx, fy, tq in zip(frame["x"], frame["y"], frame["fx"], frame["fy"], frame["tqz"])}
+        res[(mode, np)] = (int(line[2]), int(line[6]), atoms, r.stdout)
+    ref_intact, ref_atoms, ref = res[("no", 1)][0], res[("no", 1)][1], res[("no", 1)][2]
+    c.true(f"compress no: the bonds outside the hole stay ({ref_intact} intact)", ref_intact > 400)
+    fscale = max(max(abs(v) for v in f) for f in ref.values())
+    for key in (("yes", 1), ("reset", 1), ("yes", 2)):
+        intact, natoms, atoms, out = res[key]
+        c.true(f"{key}: the same intact bonds ({intact} vs {ref_intact})", intact == ref_intact)
+        c.true(f"{key}: the same atoms, matched by position", natoms == ref_atoms and set(atoms) == set(ref))
+        worst = max((max(abs(a - b) for a, b in zip(atoms[p], ref[p])) for p in ref if p in atoms), default=1e9)
+        c.true(f"{key}: every force and torque as with compress no ({worst:.3g} of {fscale:.3g})",
+               worst <= 1e-9 * fscale)
+        c.true(f"{key}: the log says the bonds followed the new IDs", "their bonds and contacts follow them" in out)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {"report_order": report_order, "renumber": renumber}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()
