@@ -66,6 +66,19 @@ def run(lmp, examples, scene, sample, t_load, mscale, dt, prefix, reuse, rows=40
     return time.time() - t0, asphalt_io.read_table(path)
 
 
+def cpu_time(prefix):
+    """The CPU time of a run's time-stepping loops, from its log: LAMMPS's loop time
+    times its CPU use (the wall time of a run that shares the machine overstates its
+    cost; the set-up, a second or so, is not in it)."""
+    with open(prefix + ".log") as f:
+        text = f.read()
+    loops = re.findall(r"Loop time of (\S+) on \d+ procs for (\d+) steps", text)
+    use = re.findall(r"^(\S+)% CPU use with", text, re.M)
+    if not loops or len(use) != len(loops):
+        return None
+    return sum(float(t) * float(u) / 100.0 for (t, _), u in zip(loops, use))
+
+
 def errors(ref, d, scene, loading="static"):
     t = ref["t"]
     rut = np.interp(t, d["t"], d["rut_contact"])
@@ -112,18 +125,34 @@ def plot(table, scene, t_load, png):
     for k, row in enumerate(table[1:]):
         for key, mk, col, lab in marks:
             if key in row:
-                ax.loglog(row["wall"], max(row[key], 1e-5), mk, color=col, label=lab if k == 0 else None)
-        ax.annotate(f"x{row['mscale']:g}, {row['dt_fraction'] or 0:g}c", (row["wall"], max(row["rut_max"], 1e-5)),
+                ax.loglog(row.get("cpu") or row["wall"], max(row[key], 1e-5), mk, color=col, label=lab if k == 0 else None)
+        ax.annotate(f"x{row['mscale']:g}, {row['dt_fraction'] or 0:g}c",
+                    (row.get("cpu") or row["wall"], max(row["rut_max"], 1e-5)),
                     fontsize=7, xytext=(3, 3), textcoords="offset points")
-    ax.axvline(table[0]["wall"], color="grey", lw=0.8, ls="--", label="the reference run's wall time")
+    ax.axvline(table[0].get("cpu") or table[0]["wall"], color="grey", lw=0.8, ls="--",
+               label="the reference run's CPU time")
     ax.axhline(0.01, color="grey", lw=0.6, ls=":", label="1 %")
-    ax.set_xlabel("wall time (s, one core)")
+    ax.set_xlabel("CPU time (s, one core; wall time where the log has none)")
     ax.set_ylabel("rut-depth error (relative to the final rut depth)")
     ax.set_title(f"{scene}: error against run time ({t_load:g} s of loading)\n"
                  f"labels: density scaling, dt as a fraction of the critical estimate", fontsize=9)
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.grid(True, which="both", alpha=0.3)
     asphalt_io.save_figure(fig, png)
+
+
+def physics_of(prefix, law_given=None):
+    """(contact-law version, gravity) of a run: from the deck's last line in its log (or
+    law_given, for runs of a deck that did not print it) and its manifest
+    (tools/expected_error.py quotes a study only for runs of the same)."""
+    with open(prefix + ".log") as f:
+        m = re.search(r"^wheel-tracking run done: .*contact law version (\d+)", f.read(), re.M)
+    with open(prefix + ".manifest.json") as f:
+        gravity = json.load(f)["numerics"]["gravity"]
+    if m is None and law_given is None:
+        raise asphalt_io.InputError(f"{prefix}.log: no 'contact law version' in the deck's last line "
+                                    f"(a run of an older deck: give --law-version)")
+    return int(m.group(1)) if m else law_given, float(gravity)
 
 
 def main(argv=None):
@@ -143,6 +172,8 @@ def main(argv=None):
                         "LAMMPS reads a deck as it goes)")
     p.add_argument("--rows", type=int, default=400, help="rows of each run's rut.dat (output interval)")
     p.add_argument("--reuse", action="store_true", help="keep complete runs of an earlier study with the same --out")
+    p.add_argument("--law-version", type=int, default=None,
+                   help="the contact law of reused runs whose deck did not print it (compute pair gran/vepd [3])")
     p.add_argument("--replot", default=None, help="only redraw the PNG of a study's JSON file (to --out.png)")
     a = p.parse_args(argv)
     asphalt_io.output_path(a.out + ".json", "--out")    # before hours of runs
@@ -167,17 +198,21 @@ def main(argv=None):
         print(f"run {k}: mscale {ms:g}, dt {dt:.4g} s: {wall:.1f} s", file=sys.stderr)
     ref = results[0][4]
     side = "wall-force difference" if a.scene.startswith("confined") else "lateral deformation"
-    lines = [f"| density scaling | dt (s) | dt / critical | wall time (s) | speed-up | rut error max | "
-             f"max after 10 % | RMS | at the end | intact bonds (diff) | {side} at the end (rel. diff) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [f"| density scaling | dt (s) | dt / critical | wall time (s) | loop CPU time (s) | speed-up (loop CPU) | "
+             f"rut error max | max after 10 % | RMS | at the end | intact bonds (diff) | {side} at the end (rel. diff) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     table = []
     for ms, dt, frac, wall, d in results:
         e = errors(ref, d, a.scene, a.loading)
-        table.append({"mscale": ms, "dt": dt, "dt_fraction": frac, "wall": wall, **e})
-        fr = f"{frac:g}" if frac is not None else "–"
-        lines.append(f"| {ms:g} | {dt:.3g} | {fr} | {wall:.1f} | {results[0][3] / wall:.1f} | "
-                     f"{100 * e['rut_max']:.2f} % | {100 * e['rut_max_late']:.2f} % | {100 * e['rut_rms']:.2f} % | "
-                     f"{100 * e['rut_end']:+.2f} % | {e['intact']:+d} | {100 * e['side']:+.2f} % |")
+        table.append({"mscale": ms, "dt": dt, "dt_fraction": frac, "wall": wall, "cpu": cpu_time(f"{a.out}_{len(table)}"),
+                      **e})
+    cost = [r["cpu"] if r["cpu"] else r["wall"] for r in table]    # CPU time where the log has it
+    for r, c in zip(table, cost):
+        fr = f"{r['dt_fraction']:g}" if r["dt_fraction"] is not None else "–"
+        cpu = f"{r['cpu']:.1f}" if r["cpu"] else "–"
+        lines.append(f"| {r['mscale']:g} | {r['dt']:.3g} | {fr} | {r['wall']:.1f} | {cpu} | {cost[0] / c:.1f} | "
+                     f"{100 * r['rut_max']:.2f} % | {100 * r['rut_max_late']:.2f} % | {100 * r['rut_rms']:.2f} % | "
+                     f"{100 * r['rut_end']:+.2f} % | {r['intact']:+d} | {100 * r['side']:+.2f} % |")
     if any("peak_max" in r for r in table):
         lines += ["", "Cyclic: the rut depth under each pass's peak load against the reference's, largest "
                   "difference over the passes (relative to the reference's last peak)", "",
@@ -188,8 +223,10 @@ def main(argv=None):
     print(text)
     with open(a.out + ".md", "w") as f:
         f.write(text + "\n")
+    law, gravity = physics_of(f"{a.out}_0", a.law_version)
     with open(a.out + ".json", "w") as f:
         json.dump({"scene": a.scene, "loading": a.loading, "sample": os.path.basename(a.sample), "time": a.time,
+                   "law_version": law, "gravity": gravity,
                    "final_rut_reference": float(ref["rut_contact"][-1]), "runs": table}, f, indent=1)
     plot(table, a.scene, a.time, a.out + ".png")
     print(f"table: {a.out}.md, {a.out}.json, plot: {a.out}.png", file=sys.stderr)
