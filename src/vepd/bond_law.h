@@ -277,7 +277,7 @@ inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn,
   double dX0;
   const double X0 = X(D0, dX0);
   if (!(X0 > 0.0)) return D0;
-  const double Pmax = std::fmax(Pn, Ps);
+  const double Pmax = Pn > Ps ? Pn : Ps;  // (not std::fmax: a libm call at -O2/-O3; both finite here)
   const double Dstar = 1.0 - 1.0 / Pmax;  // X(Dstar) = 0, Dstar > D0
   double slope0;
   const double inc0 = dtT * pw.with_slope(X0, slope0);
@@ -289,7 +289,7 @@ inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn,
     const double xb = (x > 0.0) ? pw.with_slope(x, slope) : 0.0;
     return Eval{D - D0 - dtT * xb, 1.0 - dtT * slope * dX};
   };
-  const double ftol = 4e-16 * std::fmax(hi, 1e-300);
+  const double ftol = 4e-16 * (hi > 1e-300 ? hi : 1e-300);
   // dt T is small in practice (1e-7 to 1e-6): Newton from D0 reaches the solver's own
   // tolerance in one or two steps.  A step is kept only inside the bracket and when its
   // residual shows it; otherwise (a kink of X crossed, a large dt T) the safeguarded
@@ -301,7 +301,7 @@ inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn,
       if (!(Dn > D0 && Dn <= hi)) break;
       const Eval e = g(Dn);
       iters += 1;
-      if (std::fabs(e.f) <= ftol) return std::fmin(Dn, 1.0);
+      if (std::fabs(e.f) <= ftol) return Dn < 1.0 ? Dn : 1.0;
       D = Dn, gD = e.f, dg = e.df;
     }
   }
