@@ -59,17 +59,18 @@ def resume(args, c):
                  extra=("-var", "restart", "5000", "-var", "resume", "yes"))
     c.true(f"the same steps, none missing or twice ({len(b['step'])} rows)", b["step"] == a["step"])
     # The resumed run equals the uninterrupted one to round-off.  Last-bit differences (the
-    # force sums' order after read_restart re-sorts the atoms) stay invisible for about
-    # 2000 steps, then the sample's dynamics amplify them (under its weight, with the
-    # damping's sign switches: measured 1e-5 of a wall force's range 8000 steps later,
-    # 1e-9 without the weight).  So: equal to 9 digits over the first 2000 steps after the
-    # resume (where a lost history would show at once), and within 1e-3 to the end.
+    # force sums' order after read_restart re-sorts the atoms) are then amplified by the
+    # sample's dynamics (under its weight, with the damping's sign switches; 1e-9 without
+    # the weight): measured over the first 2000 steps after the resume, below 1e-9 of the
+    # range with LAMMPS 2021 and up to 1e-7 with 2025; 1e-5 of a wall force's range 8000
+    # steps later.  So: within 1e-6 over the first 2000 steps (where a lost history would
+    # show at once), and within 1e-3 to the end.
     for k in ("rut_contact", "wheel_force", "wall_left", "wall_right", "intact", "damaged_ve"):
         scale = max(abs(x) for x in a[k]) or 1.0
         near = [abs(x - y) for s, x, y in zip(a["step"], a[k], b[k]) if s <= 12000]
         worst = max(abs(x - y) for x, y in zip(a[k], b[k]))
         c.true(f"resumed {k} as uninterrupted, first 2000 steps ({max(near):.3g} of {scale:.3g})",
-               max(near) <= 1e-9 * scale)
+               max(near) <= 1e-6 * scale)
         c.true(f"resumed {k} as uninterrupted, to the end ({worst:.3g} of {scale:.3g})", worst <= 1e-3 * scale)
     c.true("the resumed part moved on", b["rut_contact"][-1] > b["rut_contact"][len(b["step"]) // 2])
     if not args.keep:
