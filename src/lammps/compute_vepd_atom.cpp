@@ -23,6 +23,8 @@ ComputeVepdAtom::ComputeVepdAtom(LAMMPS *lmp, int narg, char **arg) :
   pair->request_peratom();
   peratom_flag = 1;
   size_peratom_cols = PairGranVepd::NATOM;
+  peatomflag = 1;    // see compute vepd/bonds: tallied only on the steps that ask for them
+  timeflag = 1;
 }
 
 ComputeVepdAtom::~ComputeVepdAtom()
@@ -40,6 +42,11 @@ void ComputeVepdAtom::init()
 void ComputeVepdAtom::compute_peratom()
 {
   invoked_peratom = update->ntimestep;
+  if (pair->counted() != update->ntimestep)
+    error->all(FLERR, "Compute vepd/atom: pair gran/vepd did not tally the bonds on step {} (it tallies them "
+               "only on the steps that dumps, thermo output, fix ave/time or fix print ask for): read the "
+               "compute through one of them on that step",
+               update->ntimestep);
   if (atom->nmax > nmax) {
     memory->destroy(values);
     nmax = atom->nmax;

@@ -19,6 +19,10 @@ ComputeVepdBonds::ComputeVepdBonds(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Compute vepd/bonds needs pair_style gran/vepd with its pair_coeff defined first");
   vector_flag = 1;
   extvector = 0;
+  // an energy compute for the integrator: the pair counts the bonds only on the steps
+  // that invoke one (thermo, fix ave/time, fix print, dumps schedule them)
+  peflag = 1;
+  timeflag = 1;
   size_vector = PairGranVepd::NCOUNT * (pair->ncategories() + 1) + PairGranVepd::NSTATS;
   vector = new double[size_vector];
   for (int k = 0; k < size_vector; k++) vector[k] = 0.0;
@@ -41,6 +45,11 @@ void ComputeVepdBonds::init()
 void ComputeVepdBonds::compute_vector()
 {
   invoked_vector = update->ntimestep;
+  if (pair->counted() != update->ntimestep)
+    error->all(FLERR, "Compute vepd/bonds: pair gran/vepd did not count the bonds on step {} (it counts them "
+               "only on the steps that thermo output, dumps, fix ave/time or fix print ask for): read the "
+               "compute through one of them on that step",
+               update->ntimestep);
   const std::vector<double> c = pair->global_counts();
   const std::vector<double> s = pair->global_stats();
   const int nc = (int) c.size();

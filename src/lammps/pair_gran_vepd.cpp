@@ -451,6 +451,11 @@ void PairGranVepd::compute(int eflag, int vflag)
   if (update->dt != dt_last) reset_dt();
   const bool history_update = !update->setupflag;
   const bool create = !bonds_created;
+  // the counts and per-atom tallies only on the steps that read them: compute vepd/bonds
+  // and vepd/atom are energy computes (peflag, peatomflag), so the integrator passes
+  // eflag on the steps thermo, dumps, fix ave/time or fix print invoke them
+  eval_counts = eflag_either || create;
+  if (eval_counts) counted_step = update->ntimestep;
   if (dimension == 2)
     eval<2>(history_update, create);
   else
@@ -468,17 +473,20 @@ void PairGranVepd::compute(int eflag, int vflag)
 // them to their owners).
 void PairGranVepd::reset_tallies()
 {
-  for (auto &c : intact_now) c = 0.0;
-  for (auto &c : dve_now) c = 0.0;
-  for (auto &c : dep_now) c = 0.0;
   const int nall = atom->nlocal + atom->nghost;
   if (atom->nmax > nmax_tally) {
     memory->destroy(tally);
     nmax_tally = atom->nmax;
     memory->create(tally, nmax_tally, (int) NATOM, "pair:tally");
   }
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < NATOM; k++) tally[i][k] = 0.0;
+  if (!eval_counts) {    // only the breaks (every step: they add up in d_vepd_nbroken)
+    for (int i = 0; i < nall; i++) tally[i][A_BROKEN] = 0.0;
+    return;
+  }
+  for (auto &c : intact_now) c = 0.0;
+  for (auto &c : dve_now) c = 0.0;
+  for (auto &c : dep_now) c = 0.0;
+  if (nall > 0) memset(&tally[0][0], 0, sizeof(double) * (size_t) nall * NATOM);
 }
 
 // The bookkeeping of a bond the core has just advanced: breaks, intact bonds and the
@@ -488,11 +496,14 @@ inline void PairGranVepd::account_bond(int i, int j, const vepd::Contact &c, con
                                 const vepd::ContactGeometry &g, const vepd::BondOutput &bo)
 {
   const bool jtally = eval_newton || j < eval_nlocal;    // newton off: each rank its own atoms
+  // the neighbour list keeps a pair while its gap is below the skin: a bond that opens
+  // further would be lost at the next rebuild, so stop instead
+  if (!bo.broken && -g.overlap > eval_max_gap) bond_gap_error(i, j, c, hist, g);
   if (bo.just_broken) {
     tally[i][A_BROKEN] += 1.0;
     if (jtally) tally[j][A_BROKEN] += 1.0;
   }
-  if (bo.broken) return;
+  if (bo.broken || !eval_counts) return;
   if (peratom_on) {
     tally[i][A_INTACT] += 1.0;
     tally[i][A_DVE] = MAX(tally[i][A_DVE], bo.d_ve);
@@ -508,9 +519,6 @@ inline void PairGranVepd::account_bond(int i, int j, const vepd::Contact &c, con
     if (bo.d_ve > 0.0) dve_now[c.id()] += 1.0;
     if (bo.d_ep > 0.0) dep_now[c.id()] += 1.0;
   }
-  // the neighbour list keeps a pair while its gap is below the skin: a bond that opens
-  // further would be lost at the next rebuild, so stop instead
-  if (-g.overlap > eval_max_gap) bond_gap_error(i, j, c, hist, g);
 }
 
 void PairGranVepd::bond_gap_error(int i, int j, const vepd::Contact &c, const double *hist,

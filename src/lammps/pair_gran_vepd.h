@@ -83,6 +83,8 @@ class PairGranVepd : public Pair {
   class FixNeighHistory *history_fix() const { return fix_history; }
   int history_size() const { return size_history; }
   double packing_timestep() const { return dt_packing; }    // 0 before the first run
+  // the last step whose force evaluation counted the bonds (compute vepd/bonds, vepd/atom)
+  bigint counted() const { return counted_step; }
 
  protected:
   // settings (pair_style keywords)
@@ -116,6 +118,8 @@ class PairGranVepd : public Pair {
   int index_broken;            // its index in atom->dvector
   int index_tag;               // d_vepd_tag (fix VEPD_TAG): each atom's ID when the pair last set up
   int peratom_on;              // tally intact bonds and damages per atom (compute vepd/atom)
+  bool eval_counts = true;     // this evaluation counts the bonds (a step that reads them)
+  bigint counted_step = -1;
   int nmax_tally;
   double **tally;              // [nmax][NATOM] with A_BROKEN = breaks in this step
   int dimension;
