@@ -306,19 +306,29 @@ void PairGranVepd::follow_renumbering()
   double *const seen = atom->dvector[index_tag];
   const tagint *const tag = atom->tag;
   const int nlocal = atom->nlocal;
-  std::vector<tagint> mine;    // old, new of every local atom
+  std::vector<tagint> mine;    // old, new of every local atom that was there at the last set-up
   mine.reserve(2 * nlocal);
-  int changed = 0;
+  bigint counts_local[3] = {0, 0, 0}, tally3[3];    // changed IDs, survivors, new atoms
   for (int i = 0; i < nlocal; i++) {
-    const tagint old = seen[i] > 0.0 ? (tagint) seen[i] : tag[i];    // 0: new atom (or an old restart)
-    changed += old != tag[i];
+    if (!(seen[i] > 0.0)) {    // created since (create_atoms) or a restart file without d_vepd_tag
+      counts_local[2]++;
+      seen[i] = (double) tag[i];
+      continue;
+    }
+    const tagint old = (tagint) seen[i];
+    counts_local[0] += old != tag[i];
+    counts_local[1]++;
     mine.push_back(old);
     mine.push_back(tag[i]);
     seen[i] = (double) tag[i];
   }
-  int changed_all = 0;
-  MPI_Allreduce(&changed, &changed_all, 1, MPI_INT, MPI_SUM, world);
-  if (changed_all == 0 || !fix_history || !bonds_created) return;
+  MPI_Allreduce(counts_local, tally3, 3, MPI_LMP_BIGINT, MPI_SUM, world);
+  const bigint last = survivors_last;
+  survivors_last = tally3[1] + tally3[2];
+  // nothing to follow: the first set-up (or a file without the IDs), no ID changed and
+  // no atom gone (a deleted atom's ID may be given to a new one: its partners must go)
+  if (last < 0 || tally3[1] == 0 || !fix_history || !bonds_created) return;
+  if (tally3[0] == 0 && tally3[1] >= last) return;
   // every rank gets the whole map
   const int n = (int) mine.size();
   std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
@@ -326,8 +336,20 @@ void PairGranVepd::follow_renumbering()
   for (int p = 1; p < comm->nprocs; p++) offsets[p] = offsets[p - 1] + counts[p - 1];
   std::vector<tagint> all(offsets.back() + counts.back());
   MPI_Allgatherv(mine.data(), n, MPI_LMP_TAGINT, all.data(), counts.data(), offsets.data(), MPI_LMP_TAGINT, world);
+  // An atom made by create_atoms after delete_atoms may carry a stale d_vepd_tag (LAMMPS
+  // does not clear custom per-atom values of new atoms): a copy of a moved survivor's.
+  // Of two atoms with one old ID, the one that kept it is the survivor; if neither did,
+  // the two cannot be told apart.
   std::unordered_map<tagint, tagint> renamed;
-  for (std::size_t k = 0; k + 1 < all.size(); k += 2) renamed[all[k]] = all[k + 1];
+  for (std::size_t k = 0; k + 1 < all.size(); k += 2) {
+    const auto ins = renamed.emplace(all[k], all[k + 1]);
+    if (ins.second) continue;
+    if (all[k + 1] == all[k]) ins.first->second = all[k + 1];    // this one kept its ID
+    else if (ins.first->second != all[k])
+      error->all(FLERR, "Pair gran/vepd: two atoms claim ID {} of the last run's set-up (create_atoms after "
+                 "delete_atoms ... compress yes or reset_atom_ids): the bonds cannot follow the renumbering; create "
+                 "the atoms before deleting, or delete with compress no", all[k]);
+  }
   int *const npartner = HistoryAccess::npartner_of(fix_history);
   tagint **const partner = HistoryAccess::partner_of(fix_history);
   double **const values = HistoryAccess::values_of(fix_history);
@@ -351,7 +373,7 @@ void PairGranVepd::follow_renumbering()
   if (comm->me == 0)
     utils::logmesg(lmp, "pair gran/vepd: the IDs of {} atom(s) changed since the last run (delete_atoms ... compress "
                    "yes, reset_atom_ids): their bonds and contacts follow them; {} contact(s) of deleted atoms "
-                   "dropped\n", changed_all, (bigint) dropped_all);
+                   "dropped\n", tally3[0], (bigint) dropped_all);
 }
 
 // A softening displacement below the yield displacement makes the EP branch snap back
@@ -455,6 +477,13 @@ void PairGranVepd::compute(int eflag, int vflag)
   // and vepd/atom are energy computes (peflag, peatomflag), so the integrator passes
   // eflag on the steps thermo, dumps, fix ave/time or fix print invoke them
   eval_counts = eflag_either || create;
+  // atoms created during a run (fix deposit, pour) get their ID recorded at the next
+  // reneighbouring, so that a renumbering after the run finds their contacts too
+  if (neighbor->ago == 0 && index_tag >= 0) {
+    double *const seen = atom->dvector[index_tag];
+    for (int i = 0; i < atom->nlocal; i++)
+      if (!(seen[i] > 0.0)) seen[i] = (double) atom->tag[i];
+  }
   if (eval_counts) counted_step = update->ntimestep;
   if (dimension == 2)
     eval<2>(history_update, create);

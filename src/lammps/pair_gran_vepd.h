@@ -120,6 +120,7 @@ class PairGranVepd : public Pair {
   int peratom_on;              // tally intact bonds and damages per atom (compute vepd/atom)
   bool eval_counts = true;     // this evaluation counts the bonds (a step that reads them)
   bigint counted_step = -1;
+  bigint survivors_last = -1;  // atoms at the last set-up (follow_renumbering), -1: none yet
   int nmax_tally;
   double **tally;              // [nmax][NATOM] with A_BROKEN = breaks in this step
   int dimension;

@@ -83,6 +83,23 @@ def renumber(args, c):
         c.true(f"{key}: every force and torque as with compress no ({worst:.3g} of {fscale:.3g})",
                worst <= 1e-9 * fscale)
         c.true(f"{key}: the log says the bonds followed the new IDs", "their bonds and contacts follow them" in out)
+    # the five highest IDs deleted (compress no), then given again to five new disks far
+    # away: they must not take the deleted disks' bonds and contacts (fix neigh/history
+    # keeps partners by ID)
+    for mode in ("top", "topnew"):
+        r = lmptest.Run(args, "in.renumber", workdir=work,
+                        variables={"mode": mode, "out": mode, "sample": SAMPLE,
+                                   "potdir": os.path.join(ROOT, "potentials")}).require_ok()
+        line = [l for l in r.stdout.splitlines() if l.startswith("renumber:")][-1].split()
+        frame = asphalt_io.last_frame(os.path.join(work, f"{mode}.dump"), arrays=False).by_name()
+        res[mode] = (int(line[2]), int(line[6]), frame)
+    c.true(f"top: bonds left after deleting the five highest IDs ({res['top'][0]})", 0 < res["top"][0] < ref_intact + 50)
+    c.true(f"topnew: the new disks with the reused IDs have no bond ({res['topnew'][0]} intact, {res['top'][0]} "
+           f"without them)", res["topnew"][0] == res["top"][0])
+    fr = res["topnew"][2]
+    far = [abs(fx) + abs(fy) for x, fx, fy in zip(fr["x"], fr["fx"], fr["fy"]) if x > 0.12]
+    c.true(f"topnew: the five new disks feel no force ({len(far)} found, largest {max(far, default=-1):.3g} N)",
+           len(far) == 5 and max(far) == 0.0)
     if not args.keep:
         shutil.rmtree(work, ignore_errors=True)
 
