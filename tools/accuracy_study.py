@@ -223,7 +223,12 @@ def main(argv=None):
     print(text)
     with open(a.out + ".md", "w") as f:
         f.write(text + "\n")
-    law, gravity = physics_of(f"{a.out}_0", a.law_version)
+    # every run of the ladder must be of one physics (a reused run may be older)
+    physics = {physics_of(f"{a.out}_{k}", a.law_version) for k in range(len(results))}
+    if len(physics) != 1:
+        raise asphalt_io.InputError(f"the runs of {a.out} mix contact laws or gravities {sorted(physics)}: "
+                                    f"delete the older runs' files and run the study again")
+    law, gravity = physics.pop()
     with open(a.out + ".json", "w") as f:
         json.dump({"scene": a.scene, "loading": a.loading, "sample": os.path.basename(a.sample), "time": a.time,
                    "law_version": law, "gravity": gravity,

@@ -6,7 +6,7 @@ The first run is the reference; the others are reported against it, over the loa
 time all runs cover.
 
   compare_runs.py REF.rut.dat RUN.rut.dat [...] [--labels a,b,...] [--times 10,50,100]
-                  [--rut 0.02] [--json OUT.json] [--png OUT.png]
+                  [--rut 0.02] [--json OUT.json]
 
 Prints a markdown table.  Rut depths are the rut depth since first contact (rut_contact,
 the quantity whose numerical error docs/accuracy.md bounds)."""

@@ -9,6 +9,7 @@
 #define ASPHALT_LMP_COMPAT_H
 
 #include "comm.h"
+#include "error.h"
 #include "exceptions.h"
 #include "lammps.h"
 #include "modify.h"
@@ -75,6 +76,8 @@ inline bool host_has_fix_style(LAMMPS_NS::LAMMPS *lmp, const char *name)
 // peratom_store(fix) each time.
 inline LAMMPS_NS::Fix *add_peratom_store(LAMMPS_NS::LAMMPS *lmp, const std::string &id, int n)
 {
+  // n == 1 would be a per-atom vector (astore null): the callers keep arrays
+  if (n < 2) lmp->error->all(FLERR, "asphalt-dem internal: add_peratom_store needs n >= 2 (got {})", n);
 #if __has_include("fix_store_atom.h")
   return lmp->modify->add_fix(id + " all STORE/ATOM " + std::to_string(n) + " 0 0 1");
 #else

@@ -226,7 +226,8 @@ void ep_advance(const EpConst& c, double k, double ks, int maxdepth, double& en,
   const double sn_tr = ep_sigma_n(k, en_tr, y), ss_tr = ks * y * q_tr;
   // the cheap test first (most bonds, most steps); only a trial near or outside the
   // surface pays for the normalised residual
-  if (ep_strictly_inside(c, sn_tr, ss_tr, y) || yield_residual(c, sn_tr, ss_tr, y) <= c.rtol) {
+  // (at depth 0 the kernel has made the cheap test already)
+  if ((depth > 0 && ep_strictly_inside(c, sn_tr, ss_tr, y)) || yield_residual(c, sn_tr, ss_tr, y) <= c.rtol) {
     // elastic: F <= tol and sigma_n <= b
     en = en_tr;
     for (int j = 0; j < NS; ++j) es[j] = es_tr[j];
@@ -301,7 +302,7 @@ inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn,
       if (!(Dn > D0 && Dn <= hi)) break;
       const Eval e = g(Dn);
       iters += 1;
-      if (std::fabs(e.f) <= ftol) return Dn < 1.0 ? Dn : 1.0;
+      if (std::fabs(e.f) <= ftol) return Dn;  // Dn <= hi < 1
       D = Dn, gD = e.f, dg = e.df;
     }
   }

@@ -41,7 +41,8 @@ Contact::Contact(Kind kind, int dim, int id, const LinearParams& linear, const V
 // The break (docs/vepd-core.md, "Break: continuous transition to friction").  The bond's
 // state is dead once it has broken (FLAG 2; BondLaw never reads it again), so its RREF
 // slot -- read from now on only by linear_overlap(), pair_geometry() and cap_reach() --
-// is reused for r0: no slot is added and the history keeps its size (HISTORY_LAYOUT 2).
+// is reused for r0: no slot is added and the history keeps its size (the pair's restart
+// HISTORY_LAYOUT 3 says that RREF holds r0 after a break).
 void Contact::begin_friction(double* hist, const ContactGeometry& g, const ContactConstants& c,
                              const BondOutput& bo) const {
   const LinearStiffness k = linear_.stiffness(c.L, c.Ac);  // Eqs. 22-23 times A_c

@@ -77,7 +77,8 @@ inline double yield_residual(const EpConst& c, double sn, double ss, double y) {
 // range where the squares are exact enough): ask yield_residual.
 inline bool ep_strictly_inside(const EpConst& c, double sn, double ss, double y) {
   const double rhs = c.C0 * y - sn * c.t, bss = c.beta * ss, cc = c.c0t * y;
-  return sn <= c.s0t * y && cc > 0.0 && rhs > 1e-150 && rhs < 1e150 && bss < 1e150 &&
+  // cc > 1e-150: norm2() in yield_residual then takes the plain formula, as here
+  return sn <= c.s0t * y && cc > 1e-150 && rhs > 1e-150 && rhs < 1e150 && bss < 1e150 &&
          bss * bss + cc * cc <= rhs * rhs;
 }
 

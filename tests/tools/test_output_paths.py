@@ -29,7 +29,7 @@ with tempfile.TemporaryDirectory() as d:
                                "--out", f"{missing}/e.in"], "--out"),
         "accuracy_study.py": (["--sample", dump, "--lmp", "/nonexistent/lmp", "--out", f"{missing}/study"], "--out"),
         "write_manifest.py": (["--out", f"{missing}/m.json", "--params", dump, "--sample", dump,
-                               "--lammps-version", "20210929"], ""),
+                               "--lammps-version", "20210929"], "write_manifest: the output folder"),
     }
     for tool, (args, option) in cases.items():
         t0 = time.time()
@@ -39,7 +39,7 @@ with tempfile.TemporaryDirectory() as d:
         check(f"{tool}: fails (exit {r.returncode})", r.returncode != 0)
         check(f"{tool}: no traceback ({err[-1] if err else ''})", "Traceback" not in r.stderr)
         check(f"{tool}: names the option and the missing folder ({err[-1] if err else ''})",
-              f"{option} " in r.stderr and missing in r.stderr and "does not exist" in r.stderr)
+              (option + " ") in r.stderr and missing in r.stderr and "does not exist" in r.stderr)
         check(f"{tool}: before any work ({took:.1f} s)", took < 20)
         check(f"{tool}: wrote nothing", not os.path.exists(missing))
     # a folder that exists is fine (make_sample.py then goes on, and fails for the lmp)

@@ -28,6 +28,7 @@ struct Body {
 
 struct Sample {
   double fn = 0.0, fs = 0.0;  // normal force (> 0 compression) and |shear force| on i
+  double fsv[3] = {0.0, 0.0, 0.0}, ti[3] = {0.0, 0.0, 0.0}, tj[3] = {0.0, 0.0, 0.0};  // vectors
   bool bonded = false, just_broken = false;
 };
 
@@ -65,6 +66,7 @@ struct Rig {
     c.compute<DIM>(h.data(), g, a.side(), b.side(), dt, true, res, nullptr);
     out.fn = res.fn;
     out.fs = norm3(res.fs);
+    for (int k = 0; k < 3; ++k) out.fsv[k] = res.fs[k], out.ti[k] = res.ti[k], out.tj[k] = res.tj[k];
     out.bonded = res.bonded;
     out.just_broken = res.bond_ran && res.bond.just_broken;
     if (out.bonded) peak_fn = std::fmax(peak_fn, std::fabs(out.fn));
@@ -103,6 +105,18 @@ void expect_continuous(const Sample& before, const Sample& after, double peak_fn
   EXPECT_TRUE(continuous || at_limit) << "shear before " << before.fs << " after " << after.fs
                                       << " Coulomb limit " << coulomb;
   EXPECT_LE(after.fs, coulomb * (1.0 + 1e-12));
+  // the shear force keeps its direction (a sign error in the spring would flip it), and
+  // the torques on both sides follow it
+  if (before.fs > 0.0 && after.fs > 1e-6 * before.fs) {
+    const double dot = before.fsv[0] * after.fsv[0] + before.fsv[1] * after.fsv[1] + before.fsv[2] * after.fsv[2];
+    EXPECT_GT(dot, 0.99 * before.fs * after.fs) << "the shear force turned at the break";
+    if (continuous) {
+      const double dti[3] = {after.ti[0] - before.ti[0], after.ti[1] - before.ti[1], after.ti[2] - before.ti[2]};
+      const double dtj[3] = {after.tj[0] - before.tj[0], after.tj[1] - before.tj[1], after.tj[2] - before.tj[2]};
+      EXPECT_LE(norm3(dti), 0.01 * norm3(before.ti) + 1e-15) << "torque on i";
+      EXPECT_LE(norm3(dtj), 0.01 * norm3(before.tj) + 1e-15) << "torque on j";
+    }
+  }
 }
 
 // directions of the centre line (j -> i) and of a spin axis normal to it

@@ -324,11 +324,11 @@ TEST(VeDamage, StepIsTheBackwardEulerRoot) {
     seed = seed * 1664525u + 1013904223u;
     return a + (b - a) * (seed >> 8) / double(1u << 24);
   };
-  int shortcut = 0, n = 0;
-  for (double B : {1.5, 1.0, 2.0, 1.7}) {
+  int cheap = 0, n = 0;  // steps solved with at most two residual evaluations; steps checked
+  for (double B : {1.5, 1.0, 2.0, 1.7, 0.5, 0.3}) {
     const PowerB pw(B);
     for (double dtT : {1e-8, 1e-7, 1e-6, 1e-5, 1e-3, 0.1, 10.0}) {
-      for (int k = 0; k < 300; ++k, ++n) {
+      for (int k = 0; k < 300; ++k) {
         const double D0 = k % 5 == 0 ? 0.0 : uni(0.0, 0.9);
         const double Pn = uni(0.0, 30.0), Ps = k % 3 == 0 ? 0.0 : uni(0.0, 30.0);
         if (!((1.0 - D0) * std::max(Pn, Ps) > 1.0)) continue;
@@ -347,7 +347,8 @@ TEST(VeDamage, StepIsTheBackwardEulerRoot) {
         }
         int iters = 0;
         const double D1 = detail::ve_damage_step(D0, dtT, pw, Pn, Ps, iters);
-        shortcut += iters <= 2;
+        cheap += iters <= 2;
+        ++n;
         // X = (1 - D) P - 1 carries a rounding error of about 4e-16 P: the root is known
         // to dt T B X^(B-1) times that (the problem's conditioning), besides 4e-15 D
         const double P = std::max(Pn, Ps), X0 = (1.0 - D0) * P - 1.0;
@@ -357,7 +358,8 @@ TEST(VeDamage, StepIsTheBackwardEulerRoot) {
       }
     }
   }
-  EXPECT_GT(shortcut, n / 4);
+  EXPECT_GT(n, 3000);
+  EXPECT_GT(cheap, n / 4);
 }
 
 TEST(VeDamage, PowerSlopeIsTheDerivative) {
