@@ -118,7 +118,8 @@ def report(a):
             return f"{head}: the cyclic study has no per-pass error for these settings ({where}): no estimate"
         return (f"{head}: rut depth under the passes' peak load within {100 * row['peak_max']:.2g} % of the "
                 f"reference run over {row.get('peak_passes', 0)} passes ({how}; study: {where}, cyclic)")
-    line = (f"{head}: rut depth within {100 * row['rut_max']:.2g} % of the reference run over the loading "
+    line = (f"{head}: rut depth since first contact within {100 * row['rut_max']:.2g} % of the reference run over "
+            f"the loading "
             f"({100 * row['rut_max_late']:.2g} % after the first 10 %, {100 * row['rut_rms']:.2g} % RMS, "
             f"{100 * row['rut_end']:+.2g} % at the end), intact bonds {row['intact']:+d} "
             f"({how}; study: {where})")

@@ -236,19 +236,22 @@ void FixWheelTrack::post_force(int /*vflag*/)
   const rig::StepEvents ev = rig.after_contacts(update->ntimestep, update->dt);
   if (ev.full) {
     measure_gauges(rig.gauge_ref);
-    // carried, or (a warning) timed out: a servo lagging a creeping sample never gets there
-    const std::string msg = rig::full_load_message(rig, ev.carried, update->ntimestep, update->dt);
-    if (comm->me == 0 && ev.carried) utils::logmesg(lmp, msg);
-    if (comm->me == 0 && !ev.carried) error->warning(FLERR, msg);
+    if (comm->me == 0) utils::logmesg(lmp, rig::full_load_message(rig, update->ntimestep));
+  }
+  if (ev.carried || ev.lagging) {
+    // carried, or (a warning) lagging: a servo behind a creeping sample never gets there
+    const std::string msg = rig::follow_message(rig, ev.carried, update->ntimestep, update->dt);
+    if (comm->me == 0 && ev.carried && !msg.empty()) utils::logmesg(lmp, msg);
+    if (comm->me == 0 && ev.lagging) error->warning(FLERR, msg);
   }
   update_output_variables();
 }
 
-/* A run that applied the full load but never reached the full-load event says so. */
+/* A run that applied the full load but whose wheel does not carry it yet says so. */
 void FixWheelTrack::post_run()
 {
   const rig::LoadSettings &L = rig.settings.load;
-  if (!rig.clock.started || rig.full || warned_full || L.cyclic || rig.clock.t < L.ramp) return;
+  if (!rig.clock.started || !rig.full || rig.followed || warned_full || L.cyclic) return;
   warned_full = true;
   if (comm->me == 0) error->warning(FLERR, rig::unfinished_full_load(rig));
 }

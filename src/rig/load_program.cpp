@@ -43,15 +43,13 @@ double LoadProgram::passes(double t) const {
   return k + std::min(std::max(0.0, tm), s_.t_pass) / s_.t_pass;
 }
 
-bool LoadProgram::full_load_event(double t, double f_slab, double t_slab, bool& carried) const {
-  carried = false;
-  if (!full_load_applied(t)) return false;
+LoadProgram::Follow LoadProgram::follow(double t, double f_slab, double t_slab) const {
   // a haversine pulse peaks for one step: the reference is its peak, carried or not
-  carried = (s_.cyclic && s_.haversine) || f_slab >= (1.0 - s_.full_tol) * s_.load * t_slab;
-  const double t_applied = s_.cyclic ? (s_.haversine ? 0.5 * s_.t_pass : 0.0) : s_.ramp;
+  if (s_.cyclic && s_.haversine) return Follow::CARRIED;
+  if (full_load_applied(t) && f_slab >= (1.0 - s_.full_tol) * s_.load * t_slab) return Follow::CARRIED;
   const bool timeout =
-      t >= t_applied + s_.full_wait - 1e-6 * dt_ || (s_.cyclic && !full_load_applied(t + dt_));
-  return carried || timeout;
+      t >= full_load_time() + s_.full_wait - 1e-6 * dt_ || (s_.cyclic && !full_load_applied(t + dt_));
+  return timeout ? Follow::LAGGING : Follow::PENDING;
 }
 
 double Servo::velocity(double target, double force, double K_c, double dt, bool touching, bool started,

@@ -38,11 +38,21 @@ class LoadProgram {
   // current one (cyclic); the laboratory test time = passes * 60 / passes_per_min
   double passes(double t) const;
   double test_time(double t) const { return passes(t) * 60.0 / s_.passes_per_min; }
-  // The full-load event at loading time t with the wheel carrying f_slab [N] on the
-  // model's slab of thickness t_slab (f_slab / t_slab per unit thickness):
-  // returns true when it happens now; carried = by the force (else by the time-out:
-  // full/wait after the full load was applied, or the first pass's last loaded step).
-  bool full_load_event(double t, double f_slab, double t_slab, bool& carried) const;
+  // The full-load event (the reference of outputs rut, gauge_left, gauge_right) at
+  // loading time t: the first step at which the program applies the full load (static:
+  // the end of the ramp; cyclic: the first pass's first loaded step, or its peak with
+  // haversine pulses).  It depends on the schedule and the loading clock only, not on
+  // the wheel's force: the same loading time at any mass scaling or servo gain.
+  bool full_load_event(double t) const { return full_load_applied(t); }
+  // Whether the wheel follows the applied load, with f_slab [N] on the model's slab of
+  // thickness t_slab (f_slab / t_slab per unit thickness): CARRIED once it carries
+  // (1 - full/tol) P with the full load applied (a haversine pulse: at its peak, carried
+  // or not); LAGGING if it has not full/wait after the full load was applied (cyclic: or
+  // at the first pass's last loaded step, if sooner); else PENDING.
+  enum class Follow { PENDING, CARRIED, LAGGING };
+  Follow follow(double t, double f_slab, double t_slab) const;
+  // the loading time at which the full load is first applied
+  double full_load_time() const { return s_.cyclic ? (s_.haversine ? 0.5 * s_.t_pass : 0.0) : s_.ramp; }
 
  private:
   LoadSettings s_;

@@ -46,18 +46,27 @@ std::string start_overlap_error(const double worst[NSURF], const RigSettings& st
   return "";
 }
 
-std::string full_load_message(const WheelTrack& r, bool carried, std::int64_t step, double dt) {
+std::string full_load_message(const WheelTrack& r, std::int64_t step) {
+  const RigSettings& st = r.settings;
+  return "fix wheel/track: full load: the wheel carries " + g(r.reactions.s[Reactions::WFY] / st.thickness, 6) +
+         " N/m of the load " + g(st.load.load, 6) + " N/m at step " + std::to_string(step) + " (loading time " +
+         g(r.clock.t, 6) + " s): the full load is applied, the reference of outputs rut, gauge_left, gauge_right\n";
+}
+
+std::string follow_message(const WheelTrack& r, bool carried, std::int64_t step, double dt) {
   const RigSettings& st = r.settings;
   const double* R = r.reactions.s;
+  if (carried && st.load.cyclic && st.load.haversine) return "";  // the reference is the peak: said above
   const std::string msg = "the wheel carries " + g(R[Reactions::WFY] / st.thickness, 6) + " N/m of the load " +
                           g(st.load.load, 6) + " N/m at step " + std::to_string(step) + " (loading time " +
                           g(r.clock.t, 6) + " s)";
-  if (carried) return "fix wheel/track: full load: " + msg + "\n";
+  if (carried) return "fix wheel/track: " + msg + ", (1 - full/tol) = " + s(1.0 - st.load.full_tol) + " of it or more\n";
   return "Fix wheel/track: " + msg + ", below (1 - full/tol) = " + s(1.0 - st.load.full_tol) +
          " of it after full/wait = " + s(st.load.full_wait) + " s" +
          (st.load.cyclic ? " or at the end of the first pass" : "") +
-         ": the full-load reference (outputs rut, gauge_left, gauge_right) is taken now.  A load-controlled wheel "
-         "on a sample creeping at v lags by K_c v dt / alpha (here " +
+         ": the wheel lags the load (the full-load reference of outputs rut, gauge_left, gauge_right was taken "
+         "when the full load was applied, at loading time " + g(r.program.full_load_time(), 6) +
+         " s).  A load-controlled wheel on a sample creeping at v lags by K_c v dt / alpha (here " +
          g(R[Reactions::KC] * std::fabs(r.wheel_v) * dt / st.servo.alpha / st.thickness, 3) +
          " N/m): settle the sample, or raise servo alpha";
 }
@@ -66,9 +75,9 @@ std::string unfinished_full_load(const WheelTrack& r) {
   const LoadSettings& L = r.settings.load;
   return "Fix wheel/track: at the end of the run the wheel carries " +
          g(r.reactions.s[Reactions::WFY] / r.settings.thickness, 6) + " N/m of the load " + g(L.load, 6) +
-         " N/m (full/tol = " + s(L.full_tol) + "), " + g(r.clock.t - L.ramp, 6) +
-         " s after the full load was applied: the full-load reference (outputs rut, gauge_left, gauge_right) is "
-         "not set yet (it will be at full/wait = " + s(L.full_wait) + " s at the latest)";
+         " N/m, below (1 - full/tol) = " + s(1.0 - L.full_tol) + " of it, " + g(r.clock.t - L.ramp, 6) +
+         " s after the full load was applied (a warning follows if it still does at full/wait = " + s(L.full_wait) +
+         " s)";
 }
 
 std::string inside_error(std::int64_t tag, int surface, double overlap_radii, std::int64_t step) {

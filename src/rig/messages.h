@@ -17,9 +17,12 @@ std::string describe(const RigSettings& s, const RigGeometry& geo, double wheel_
 // "" or the error for the worst start overlap / radius of each surface
 std::string start_overlap_error(const double worst[NSURF], const RigSettings& s, const RigGeometry& geo,
                                 double wheel_y, double wheel_clear);
-// the full-load event: the log line (carried) or the warning (timed out)
-std::string full_load_message(const WheelTrack& r, bool carried, std::int64_t step, double dt);
-// the end of a run that applied the full load but never reached the event
+// the full-load event (the log line)
+std::string full_load_message(const WheelTrack& r, std::int64_t step);
+// the wheel follows the load: the log line (carried; "" for a haversine pulse) or the
+// warning (lagging past full/wait)
+std::string follow_message(const WheelTrack& r, bool carried, std::int64_t step, double dt);
+// the end of a run whose wheel does not carry the applied full load yet
 std::string unfinished_full_load(const WheelTrack& r);
 // a particle whose centre is inside a surface
 std::string inside_error(std::int64_t tag, int surface, double overlap_radii, std::int64_t step);

@@ -284,10 +284,18 @@ StepEvents WheelTrack::after_contacts(std::int64_t step, double dt) {
   if (settings.servo_control)
     wheel_v = settings.servo.velocity(load_now * t, r[Reactions::WFY], r[Reactions::KC], dt, touching,
                                       clock.started, load_now);
-  if (clock.started && !full && program.full_load_event(clock.t, r[Reactions::WFY], t, ev.carried)) {
+  // the event: when the program applies the full load, whatever the wheel carries then
+  // (a servo's lag depends on the masses and the time step; the reference must not)
+  if (clock.started && !full && program.full_load_event(clock.t)) {
     full = true;
     y_full = wheel_y;
     ev.full = true;
+  }
+  if (full && !followed) {
+    const LoadProgram::Follow f = program.follow(clock.t, r[Reactions::WFY], t);
+    followed = f != LoadProgram::Follow::PENDING;
+    ev.carried = f == LoadProgram::Follow::CARRIED;
+    ev.lagging = f == LoadProgram::Follow::LAGGING;
   }
   return ev;
 }
@@ -353,7 +361,7 @@ std::vector<double> WheelTrack::pack() const {
   return {(double) RESTART_VERSION, (double) RESTART_SIZE, geometry_set ? 1.0 : 0.0, g.sample_xlo,
           g.sample_xhi, g.sample_ytop, g.plate_y, g.plate_xlo, g.plate_xhi, g.wall_xlo, g.wall_xhi, g.wheel_x,
           g.wheel_w, g.wheel_h, g.gauge_y, wheel_y, wheel_v, clock.started ? 1.0 : 0.0, clock.t, y_first,
-          full ? 1.0 : 0.0, y_full, gauge_ref[0], gauge_ref[1], clock.t_base, (double) clock.step_base,
+          full ? (followed ? 1.0 : 2.0) : 0.0, y_full, gauge_ref[0], gauge_ref[1], clock.t_base, (double) clock.step_base,
           clock.dt_base};
 }
 
@@ -377,6 +385,9 @@ bool WheelTrack::unpack(const double* list) {
   clock.started = list[m++] != 0.0;
   clock.t = list[m++];
   y_first = list[m++];
+  // 0: before the event; 1: after it, the wheel carrying the load (or past full/wait);
+  // 2: after it, not yet (1 is also what the builds before the event's redefinition wrote)
+  followed = list[m] == 1.0;
   full = list[m++] != 0.0;
   y_full = list[m++];
   gauge_ref[0] = list[m++];

@@ -122,7 +122,9 @@ inline bool measured_output(int n) {
 
 // What happened in a step (for the adapter's messages).
 struct StepEvents {
-  bool started = false, full = false, carried = false;
+  // started: the first contact; full: the full-load event; carried / lagging: the wheel
+  // has come to carry (1 - full/tol) of the full load, or has not by full/wait
+  bool started = false, full = false, carried = false, lagging = false;
 };
 
 class WheelTrack {
@@ -135,8 +137,9 @@ class WheelTrack {
   LoadClock clock;
   double wheel_y = 0.0, wheel_v = 0.0;  // the wheel's bottom face and its vertical velocity
   double y_first = 0.0;                  // wheel bottom at the first contact
-  bool full = false;                     // the wheel has carried the full load
-  double y_full = 0.0;                   // wheel bottom then
+  bool full = false;                     // the full load has been applied (the event)
+  bool followed = false;                 // ... and the wheel has carried it (or lagged past full/wait)
+  double y_full = 0.0;                   // wheel bottom at the event
   double gauge_ref[2] = {0.0, 0.0};      // the sample's outline at the gauge height then
   double load_now = 0.0;
   Reactions reactions;

@@ -315,6 +315,8 @@ scene_var_error(dtfrac_above_one dtfrac 2 "WARNING: dtfrac = 2 is above 1" -var 
 deck_check(reliability.report_order check_reliability.py report_order reliability)
 # the bonds follow the atoms when their IDs change (item 1)
 deck_check(reliability.renumber check_reliability.py renumber reliability)
+# the full-load event at the same loading time at any mass scaling (item 3)
+deck_check(reliability.full_load_mscale check_reliability.py full_load_mscale reliability)
 
 set_property(TEST ${RELIABILITY_TESTS} APPEND PROPERTY LABELS reliability)
 

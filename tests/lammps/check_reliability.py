@@ -87,7 +87,51 @@ def renumber(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
-CASES = {"report_order": report_order, "renumber": renumber}
+def full_load_mscale(args, c):
+    """Item 3: the full-load event does not depend on the mass scaling.  The confined deck
+    for 0.5 s of loading at -var mscale 1 and 1000: the event at the same loading time
+    (the end of the ramp) to one time step; the run's last line leads with the rut depth
+    since first contact (what the study bounds), and those of the two runs agree within
+    the study's bound for mscale 1000 (tools/accuracy/confined.json: rut_max of the
+    reference's final rut depth).  The event used to wait for the wheel's force: it came
+    at different times, and after 2 s the rut depth since the full load differed by 46 %.
+    (0.5 s: past most of mscale 1000's slower start; at 0.1 s the two differ by 3.3 % of
+    the reference, at 0.5 s by 0.1 %.)"""
+    import json
+    import re
+    work = tempfile.mkdtemp(prefix="asphalt-rel-mscale-")
+    ev, dts, rut = {}, {}, {}
+    for m in ("1", "1000"):
+        scene(args, work, f"m{m}", "-var", "mscale", m, time="0.5")
+        log = open(os.path.join(work, f"m{m}.log")).read()
+        hit = re.search(r"fix wheel/track: full load: .* \(loading time (\S+) s\)", log)
+        ev[m] = float(hit.group(1)) if hit else None
+        dts[m] = float(re.search(r"^time step: .* = (\S+) s$", log, re.M).group(1))
+        last = [l for l in log.splitlines() if l.startswith("wheel-tracking run done")][-1]
+        c.true(f"mscale {m}: the full-load event in the log (loading time {ev[m]}, dt {dts[m]:.3g} s)",
+               ev[m] is not None)
+        hit = re.search(r"s of loading, rut depth (\S+) mm since first contact \((\S+) mm since the full load\)", last)
+        c.true(f"mscale {m}: the last line leads with the rut depth since first contact ({last})", hit is not None)
+        rut[m] = (1e-3 * float(hit.group(1)), 1e-3 * float(hit.group(2))) if hit else (None, None)
+    if ev["1"] is not None and ev["1000"] is not None:
+        step = max(dts.values())
+        c.true(f"the same full-load event time to one time step ({ev['1']:.6g} s, {ev['1000']:.6g} s; "
+               f"dt {step:.3g} s)", abs(ev["1"] - ev["1000"]) <= step * (1 + 1e-9))
+        c.true("at the end of the ramp (0.01 s)", all(0.01 - 1e-12 <= v <= 0.01 + step for v in ev.values()))
+    study = json.load(open(os.path.join(ROOT, "tools", "accuracy", "confined.json")))
+    row = next(x for x in study["runs"] if x["mscale"] == 1000.0 and x["dt_fraction"] == 0.5)
+    bound = row["rut_max"] * study["final_rut_reference"]
+    if rut["1"][0] is not None and rut["1000"][0] is not None:
+        diff = abs(rut["1000"][0] - rut["1"][0])
+        c.true(f"rut depth since first contact: {rut['1000'][0]:.4g} m at mscale 1000, {rut['1'][0]:.4g} m at 1: "
+               f"{diff:.3g} m apart, within the study's bound {bound:.3g} m", diff <= bound)
+        print(f"rut depth since the full load: {rut['1000'][1]:.4g} m at mscale 1000, {rut['1'][1]:.4g} m at 1 "
+              f"(not bounded by the study: the reference is taken while mscale 1000's sample still lags the load)")
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {"report_order": report_order, "renumber": renumber, "full_load_mscale": full_load_mscale}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()

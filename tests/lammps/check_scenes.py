@@ -115,7 +115,7 @@ def defaults(args, c):
     c.close("the wheel carries the 700 N/m load", d["wheel_force"][-1], 700.0, rtol=0.01)
     c.true("the rut grows", d["rut_contact"][-1] > d["rut_contact"][len(d["t"]) // 2] > 0)
     c.true("the expected error of the study is printed",
-           re.search(r"^expected error .*: rut depth within \S+ % of the reference run", log, re.M) is not None)
+           re.search(r"^expected error .*: rut depth since first contact within \S+ % of the reference run", log, re.M) is not None)
     if not args.keep:
         shutil.rmtree(work, ignore_errors=True)
 

@@ -75,7 +75,11 @@ def single_static(args, c, thickness=1.0):
             2 * R - 0.05 * dt - end["wheel_y"], atol=1e-15)
     full = [row for row in d if row["phase"] == 2]
     c.true("the wheel carries the full load", len(full) > 0)
-    c.true("full load after the ramp", full and full[0]["t"] >= ramp and full[0]["fwheel"] >= 0.99 * P)
+    # the event: the end of the ramp (the program's full load), whatever the wheel carries
+    c.true(f"full-load event at the end of the ramp ({full[0]['tload'] if full else None})",
+           full and ramp - 1e-6 * dt <= full[0]["tload"] < ramp + (d[1]["t"] - d[0]["t"]) + 0.5 * dt)
+    c.true("the wheel carries (1 - full/tol) of it then or later, without a warning",
+           any(row["fwheel"] >= 0.99 * P for row in full) and "WARNING: Fix wheel/track" not in r.stdout)
     yfull = [row["rut_full"] + row["wheel_y"] for row in full]
     c.true("rut depth since full load = y_full - y_wheel (y_full fixed)",
            max(yfull) - min(yfull) < 1e-15)
@@ -364,30 +368,34 @@ def pair(args, c):
 
 def full_fallback(args, c):
     """An unconfined packing creeps under the wheel so fast that the proportional servo never
-    reaches (1 - full/tol) of the load: the full-load event comes full/wait after the load
-    is fully applied, with a warning; a run that ends before it says so."""
+    reaches (1 - full/tol) of the load: the full-load event (the reference) still comes at
+    the end of the ramp, and full/wait later a warning says that the wheel lags; a run that
+    ends before that says so."""
     ramp, wait, dt = 0.01, 0.01, 1.0e-5
     r = lmptest.Run(args, "in.wheel_pack", variables={"mode": "unconfined", "steps": 2500, "every": 10}).require_ok()
     d = r.table("pack.dat").rows()
-    first = next(row for row in d if row["phase"] > 0)
     full = [row for row in d if row["phase"] == 2]
-    c.true("the wheel is declared to carry the full load", len(full) > 0)
-    c.true("... with a warning that says why",
-           "WARNING: Fix wheel/track: the wheel carries" in r.stdout and "after full/wait = 0.01 s" in r.stdout)
-    c.true(f"... below (1 - full/tol) of the load when declared ({full[0]['fwheel']:.5g} N/m)",
+    c.true("the full-load event", len(full) > 0)
+    c.true("a warning that says the wheel lags",
+           "WARNING: Fix wheel/track: the wheel carries" in r.stdout and "after full/wait = 0.01 s" in r.stdout
+           and "the wheel lags the load" in r.stdout)
+    c.true(f"... below (1 - full/tol) of the load at the event ({full[0]['fwheel']:.5g} N/m)",
            full and full[0]["fwheel"] < 0.99 * 700.0)
     t0 = d[0]["t"]
-    # the first contact is at the first step; the event at ramp + full/wait of loading time
+    # the first contact is at the first step; the event at the end of the ramp (rows every 10 steps)
     tl = [row["t"] - t0 for row in full]
-    c.true(f"declared at ramp + full/wait ({tl[0] if tl else None})",
-           full and ramp + wait - dt <= tl[0] <= ramp + wait + 10 * dt and
-           all(row["phase"] < 2 for row in d if row["t"] - t0 < ramp + wait - 2 * dt))
+    c.true(f"the event at the end of the ramp ({tl[0] if tl else None})",
+           full and ramp - dt <= tl[0] <= ramp + 11 * dt and
+           all(row["phase"] < 2 for row in d if row["t"] - t0 < ramp - 2 * dt))
+    m = re.search(r"WARNING: Fix wheel/track: the wheel carries .* at step \d+ \(loading time (\S+) s\)", r.stdout)
+    c.true(f"the warning at ramp + full/wait ({m and m.group(1)})",
+           m and abs(float(m.group(1)) - (ramp + wait)) <= 2 * dt)
     yfull = [row["rut_full"] + row["wheel_y"] for row in full]
     c.true("rut depth since full load = y_full - y_wheel (y_full fixed)", max(yfull) - min(yfull) < 1e-15)
     c.true("the gauges move from their reference", abs(full[-1]["gauge_left"]) > 0 and abs(full[-1]["gauge_right"]) > 0)
     r.cleanup()
     r = lmptest.Run(args, "in.wheel_pack", variables={"mode": "unconfined", "steps": 1500, "every": 100}).require_ok()
-    c.true("a run that ends before the full-load event warns at its end",
+    c.true("a run that ends after the ramp with the wheel lagging says so at its end",
            "WARNING: Fix wheel/track: at the end of the run the wheel carries" in r.stdout)
     r.cleanup()
 

@@ -37,7 +37,7 @@ with tempfile.TemporaryDirectory() as d:
         return r.stdout
 
     o = run(1e4, 0.5)
-    check("a studied setting: its error", "rut depth within 3 %" in o and "(studied;" in o)
+    check("a studied setting: its error", "rut depth since first contact within 3 %" in o and "(studied;" in o)
     o = run(1e4, 0.7)
     check("a smaller time step than a studied one: bounded by it", "within 5 %" in o and "dt = 0.9 x critical" in o)
     o = run(1e3, 0.5)

@@ -119,19 +119,71 @@ TEST(LoadProgram, CyclicSquareAndHaversinePulses) {
   EXPECT_TRUE(hv.full_load_applied(1.06));
 }
 
-// The full-load event: carried at (1 - full_tol) of the load, or timed out full/wait
-// after the full load was applied.
+// The full-load event: when the program applies the full load (static: the end of the
+// ramp), whatever the wheel's force; then whether the wheel follows: carried at
+// (1 - full_tol) of the load, or lagging full/wait after the full load was applied.
 TEST(LoadProgram, FullLoadEvent) {
   LoadSettings s;
   s.load = 100.0, s.ramp = 0.01, s.full_tol = 0.01, s.full_wait = 0.01;
   const LoadProgram p(s, 1e-5);
-  bool carried = false;
-  EXPECT_FALSE(p.full_load_event(0.005, 100.0, 1.0, carried));     // still ramping
-  EXPECT_FALSE(p.full_load_event(0.012, 98.0, 1.0, carried));      // 98 % carried
-  EXPECT_TRUE(p.full_load_event(0.012, 49.6, 0.5, carried));       // 99.2 % of P t on the slab
-  EXPECT_TRUE(carried);
-  EXPECT_TRUE(p.full_load_event(0.02, 90.0, 1.0, carried));        // ramp + full/wait
-  EXPECT_FALSE(carried);
+  using F = LoadProgram::Follow;
+  EXPECT_FALSE(p.full_load_event(0.005));                          // still ramping
+  EXPECT_TRUE(p.full_load_event(0.01));                            // the end of the ramp
+  EXPECT_DOUBLE_EQ(p.full_load_time(), 0.01);
+  EXPECT_EQ(p.follow(0.012, 98.0, 1.0), F::PENDING);               // 98 % carried
+  EXPECT_EQ(p.follow(0.012, 49.6, 0.5), F::CARRIED);               // 99.2 % of P t on the slab
+  EXPECT_EQ(p.follow(0.02, 90.0, 1.0), F::LAGGING);                // ramp + full/wait
+  s.cyclic = true, s.t_pass = 0.1, s.passes_per_min = 60.0;
+  const LoadProgram sq(s, 1e-5);
+  EXPECT_TRUE(sq.full_load_event(0.0));                            // a square pulse: at once
+  EXPECT_EQ(sq.follow(0.005, 50.0, 1.0), F::PENDING);
+  s.haversine = true;
+  const LoadProgram hv(s, 1e-5);
+  EXPECT_FALSE(hv.full_load_event(0.04));
+  EXPECT_TRUE(hv.full_load_event(0.05));                           // the first pass's peak
+  EXPECT_EQ(hv.follow(0.05, 0.0, 1.0), F::CARRIED);                // the peak, carried or not
+}
+
+// Issue 15, item 3: the full-load event of a wheel that follows the load closely (real
+// masses, a short time step) and of one that lags (density scaling, a long time step)
+// comes at the same loading time, the end of the ramp, to one time step: it used to wait
+// for the wheel's force, at 0.011 s and 0.02 s on the 60 x 25 mm sample.
+TEST(WheelTrack, FullLoadEventIndependentOfTheWheelsForce) {
+  struct Case {
+    double follows, dt;
+    bool carried;
+  };
+  for (const Case& c : {Case{1.0, 1e-6, true}, Case{0.995, 3.3e-6, true}, Case{0.9, 3.1e-5, false},
+                        Case{0.5, 7e-6, false}}) {
+    WheelTrack w;
+    RigGeometry g;
+    g.plate_xlo = -0.3, g.plate_xhi = 0.3, g.wall_xlo = -0.1, g.wall_xhi = 0.1, g.gauge_y = 0.02;
+    w.set_geometry(g, 0.05);
+    const LoadSettings& L = w.settings.load;
+    double t_full = -1.0, t_follow = -1.0;
+    bool carried = false, lagging = false;
+    for (std::int64_t step = 1; step < 100000 && t_follow < 0.0; ++step) {
+      w.reactions.s[Reactions::WN] = 1.0, w.reactions.s[Reactions::KC] = 1e6;
+      w.reactions.s[Reactions::WFY] = c.follows * w.load_now * w.settings.thickness;
+      const StepEvents ev = w.after_contacts(step, c.dt);
+      if (ev.full) t_full = w.clock.t;
+      if (ev.carried || ev.lagging) t_follow = w.clock.t, carried = ev.carried, lagging = ev.lagging;
+    }
+    EXPECT_GE(t_full, L.ramp - 1e-9 * c.dt) << c.follows;
+    EXPECT_LT(t_full, L.ramp + c.dt) << c.follows;
+    EXPECT_EQ(carried, c.carried) << c.follows;
+    EXPECT_EQ(lagging, !c.carried) << c.follows;
+    if (!c.carried) EXPECT_NEAR(t_follow, L.ramp + L.full_wait, c.dt) << c.follows;
+    // the restart record keeps whether the wheel has followed
+    WheelTrack b;
+    b.unpack(w.pack().data());
+    EXPECT_TRUE(b.full && b.followed);
+  }
+  WheelTrack pending;
+  pending.full = true;
+  WheelTrack b;
+  b.unpack(pending.pack().data());
+  EXPECT_TRUE(b.full && !b.followed);
 }
 
 TEST(LoadClock, ExactOverManyStepsAndRebased) {
@@ -398,10 +450,13 @@ TEST(Messages, RestartAndFullLoad) {
   WheelTrack r;
   r.reactions.s[Reactions::WFY] = 693.0;
   r.clock.t = 0.0123;
-  EXPECT_EQ(full_load_message(r, true, 1234, 4e-6),
+  EXPECT_EQ(full_load_message(r, 1234),
             "fix wheel/track: full load: the wheel carries 693 N/m of the load 700 N/m at step 1234 (loading time "
-            "0.0123 s)\n");
-  EXPECT_NE(full_load_message(r, false, 1234, 4e-6).find("below (1 - full/tol) = 0.99 of it"), std::string::npos);
+            "0.0123 s): the full load is applied, the reference of outputs rut, gauge_left, gauge_right\n");
+  EXPECT_EQ(follow_message(r, true, 1234, 4e-6).rfind("fix wheel/track: the wheel carries 693 N/m", 0), 0u);
+  const std::string lag = follow_message(r, false, 1234, 4e-6);
+  EXPECT_NE(lag.find("below (1 - full/tol) = 0.99 of it"), std::string::npos) << lag;
+  EXPECT_NE(lag.find("taken when the full load was applied, at loading time 0.01 s"), std::string::npos) << lag;
   EXPECT_EQ(inside_error(7, WHEEL, 1.25, 99).rfind("Fix wheel/track: particle 7 has passed through the wheel", 0), 0u);
 }
 
