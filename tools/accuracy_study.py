@@ -142,17 +142,18 @@ def plot(table, scene, t_load, png):
 
 
 def physics_of(prefix, law_given=None):
-    """(contact-law version, gravity) of a run: from the deck's last line in its log (or
-    law_given, for runs of a deck that did not print it) and its manifest
-    (tools/expected_error.py quotes a study only for runs of the same)."""
+    """(contact-law version, gravity, the parameter file's SHA-256) of a run: from the
+    deck's last line in its log (or law_given, for runs of a deck that did not print it)
+    and its manifest (tools/expected_error.py quotes a study only for runs of the same)."""
     with open(prefix + ".log") as f:
         m = re.search(r"^wheel-tracking run done: .*contact law version (\d+)", f.read(), re.M)
     with open(prefix + ".manifest.json") as f:
-        gravity = json.load(f)["numerics"]["gravity"]
+        manifest = json.load(f)
+    gravity, params_sha = manifest["numerics"]["gravity"], manifest["parameter_file"]["sha256"]
     if m is None and law_given is None:
         raise asphalt_io.InputError(f"{prefix}.log: no 'contact law version' in the deck's last line "
                                     f"(a run of an older deck: give --law-version)")
-    return int(m.group(1)) if m else law_given, float(gravity)
+    return int(m.group(1)) if m else law_given, float(gravity), params_sha
 
 
 def main(argv=None):
@@ -223,10 +224,10 @@ def main(argv=None):
     print(text)
     with open(a.out + ".md", "w") as f:
         f.write(text + "\n")
-    law, gravity = physics_of(f"{a.out}_0", a.law_version)
+    law, gravity, params_sha = physics_of(f"{a.out}_0", a.law_version)
     with open(a.out + ".json", "w") as f:
         json.dump({"scene": a.scene, "loading": a.loading, "sample": os.path.basename(a.sample), "time": a.time,
-                   "law_version": law, "gravity": gravity,
+                   "law_version": law, "gravity": gravity, "params_sha256": params_sha,
                    "final_rut_reference": float(ref["rut_contact"][-1]), "runs": table}, f, indent=1)
     plot(table, a.scene, a.time, a.out + ".png")
     print(f"table: {a.out}.md, {a.out}.json, plot: {a.out}.png", file=sys.stderr)

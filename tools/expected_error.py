@@ -13,14 +13,21 @@ density scaling is the same and the time step, as a fraction of the critical est
 is at most the studied one; between two studied scalings the larger one bounds the
 error.  Anything else is outside the studied range, and the tool says so.  A study made
 with another contact-law version (compute pair gran/vepd value 3) or another gravity
-applies to no run: then no estimate is given."""
+applies to no run: then no estimate is given; likewise a run whose parameter file
+(--params, the deck's ${params}) is not the study's (the study's params_sha256; a study
+without the key was made with potentials/AC10.vepd as of issue 15: STUDY_PARAMS_SHA256)."""
 
 import argparse
 import json
 import os
 import sys
 
+from write_manifest import sha256 as file_sha256    # the manifest's hash of the parameter file
+
 HERE = os.path.dirname(os.path.abspath(__file__))
+# the parameter file of a study without params_sha256: potentials/AC10.vepd as the committed
+# studies (tools/accuracy/*.json) were made with
+STUDY_PARAMS_SHA256 = "7b122c4e90d329cf99932e69701f9b56c85bf947ccd8b45175a40f387ab59ae0"
 
 
 def estimate(study, mscale, frac):
@@ -58,6 +65,7 @@ def main(argv=None):
     p.add_argument("--loading", default="static", choices=("static", "cyclic"))
     p.add_argument("--law", type=float, default=None, help="the run's contact-law version (vepd::kLawVersion)")
     p.add_argument("--gravity", type=float, default=None, help="the run's gravity (m/s^2 on the real masses)")
+    p.add_argument("--params", default=None, help="the run's parameter file (compared with the study's by SHA-256)")
     p.add_argument("--study", default=None,
                    help="default: tools/accuracy/<scene>.json, cyclic: tools/accuracy/<scene>_cyclic.json")
     p.add_argument("--out", default=None,
@@ -88,6 +96,15 @@ def physics_mismatch(study, a, cyclic):
         return f"the study was made with contact-law version {law}, this run uses version {int(round(a.law))}"
     if a.gravity is not None and abs(a.gravity - gravity) > 1e-9 * max(1.0, gravity):
         return f"the study was made with gravity {gravity:g} m/s^2, this run uses {a.gravity:g}"
+    if a.params is not None:
+        want = study.get("params_sha256", STUDY_PARAMS_SHA256)
+        try:
+            have = file_sha256(a.params)
+        except OSError as e:
+            return f"the run's parameter file {a.params} cannot be read ({e.strerror})"
+        if have != want:
+            return (f"the parameter file differs from the study's ({a.params}: SHA-256 {have[:12]}..., "
+                    f"the study's {want[:12]}...)")
     return ""
 
 

@@ -216,6 +216,13 @@ void FixWheelTrack::setup(int /*vflag*/)
   if (!rig.geometry_set) {
     set_geometry();
     check_overlaps();
+    // the packing's locked-in forces (pair gran/vepd measured them at this set-up) against the load
+    PairGranVepd *pair = PairGranVepd::find(lmp);
+    if (pair && comm->me == 0) {
+      const PairGranVepd::LockedForces &L = pair->locked_forces();
+      const std::string msg = rig::locked_force_warning(L.largest, L.i, L.j, rig.settings.load.load);
+      if (!msg.empty()) error->warning(FLERR, msg);
+    }
   }
   rig.setup(update->ntimestep, update->dt);
   gauge_step = -1;    // atoms may have moved (displace_atoms, run 0) at the same step

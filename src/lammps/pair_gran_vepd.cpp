@@ -625,6 +625,12 @@ void PairGranVepd::check_packing_timestep(bool first)
   const double cin = dimension == 2 ? 0.5 : 0.4;
   ksum.assign((size_t) nall * NA, 0.0);
   double lin_overlap[2] = {0.0, 0.0};    // largest overlap / R_min of a linear-law contact
+  // the linear-law (unbonded) contacts' normal forces, per unit thickness in 2D
+  const double per_t = dimension == 2 ? 1.0 / thickness : 1.0;
+  double f_max = 0.0, f_sum = 0.0, f_count = 0.0, ov_max[1] = {0.0}, yield_min[2] = {0.0, 0.0};
+  tagint f_i = 0, f_j = 0;
+  double ov_rmin = 0.0;
+  yield_min[0] = std::numeric_limits<double>::max();
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *const jlist = list->firstneigh[i];
@@ -642,6 +648,16 @@ void PairGranVepd::check_packing_timestep(bool first)
           !c->stiffness(hist, g, k, ov))
         continue;
       lin_overlap[0] = MAX(lin_overlap[0], ov / MIN(g.Ri, g.Rj));
+      if (c->intact(hist)) {    // its normal yield displacement sigma0t L / E0
+        const vepd::VepdParams &bp = c->bond()->params();
+        yield_min[0] = MIN(yield_min[0], bp.sigma0t * c->constants(g.Ri, g.Rj).L / bp.E0);
+      }
+      if (ov > ov_max[0]) ov_max[0] = ov, ov_rmin = MIN(g.Ri, g.Rj);
+      if (ov > 0.0) {
+        const double f = k.kn * ov * per_t;
+        f_sum += f, f_count += 1.0;
+        if (f > f_max) f_max = f, f_i = atom->tag[i], f_j = atom->tag[j];
+      }
       const double *n = g.n, nj[3] = {-n[0], -n[1], -n[2]};
       vepd::ParticleStiffness::add_contact(&ksum[(size_t) i * NA], dimension, k.kn, k.kt, n, radius[i], cin);
       vepd::ParticleStiffness::add_contact(&ksum[(size_t) j * NA], dimension, k.kn, k.kt, nj, radius[j], cin);
@@ -663,6 +679,19 @@ void PairGranVepd::check_packing_timestep(bool first)
   }
   asphalt_dem::Extreme out[2];
   for (int b = 0; b < 2; b++) out[b] = asphalt_dem::reduce_extreme(world, lo[b], false);
+  reduce_locked_forces(f_max, f_i, f_j, f_sum, f_count);
+  // at the first run, the bonds stress-free: the overlaps they will feel against their strength
+  if (first) {
+    struct {
+      double value;
+      int rank;
+    } in{ov_max[0], comm->me}, out{};
+    MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+    MPI_Bcast(&ov_rmin, 1, MPI_DOUBLE, out.rank, world);    // that contact's smaller radius
+    MPI_Allreduce(&yield_min[0], &yield_min[1], 1, MPI_DOUBLE, MPI_MIN, world);
+    const std::string msg = vepd::locked_in_warning(out.value, ov_rmin, yield_min[1], param_path);
+    if (!msg.empty() && comm->me == 0) error->warning(FLERR, "Pair gran/vepd: " + msg);
+  }
   // an overlap of the linear law is a force locked in from the start (a packing that was
   // not settled, radii changed after the packing): above 5 % of the radius, say so
   MPI_Allreduce(&lin_overlap[0], &lin_overlap[1], 1, MPI_DOUBLE, MPI_MAX, world);
@@ -680,6 +709,23 @@ void PairGranVepd::check_packing_timestep(bool first)
   pvector[0] = comm->me == 0 ? out[0].value : 0.0;
   pvector[1] = comm->me == 0 ? out[1].value : 0.0;
   report_packing_timestep(out[0].value, out[0].tag, out[1].value, out[1].tag, first);
+}
+
+// The unbonded contacts' forces over all ranks (fix wheel/track compares them with its
+// load at the first set-up: rig::locked_force_warning), and the log line.
+void PairGranVepd::reduce_locked_forces(double largest, tagint i, tagint j, double sum, double count)
+{
+  const asphalt_dem::Extreme top = asphalt_dem::reduce_extreme(world, {largest, i, 0}, true);
+  double loc[2] = {sum, count}, glob[2];
+  MPI_Allreduce(loc, glob, 2, MPI_DOUBLE, MPI_SUM, world);
+  locked.largest = top.value, locked.count = glob[1], locked.mean = glob[1] > 0.0 ? glob[0] / glob[1] : 0.0;
+  locked.i = top.tag;
+  locked.j = asphalt_dem::reduce_extreme(world, {largest, j, 0}, true).tag;    // the same owner: its partner
+  if (comm->me == 0 && locked.count > 0.0)
+    utils::logmesg(lmp,
+                   "pair gran/vepd: {:.0f} unbonded contacts: normal forces {:.4g} N{} on average, {:.4g} at "
+                   "the most (atoms {} and {})\n",
+                   locked.count, locked.mean, dimension == 2 ? "/m" : "", locked.largest, locked.i, locked.j);
 }
 
 // The packing's bounds against the time step: the log line, and the error (first run)

@@ -83,6 +83,13 @@ class PairGranVepd : public Pair {
   class FixNeighHistory *history_fix() const { return fix_history; }
   int history_size() const { return size_history; }
   double packing_timestep() const { return dt_packing; }    // 0 before the first run
+  // the packing's unbonded (linear-law) contact forces at the last run's set-up, normal,
+  // per unit thickness in 2D (N/m): the largest (and its atoms), their mean and number
+  struct LockedForces {
+    double largest = 0.0, mean = 0.0, count = 0.0;
+    tagint i = 0, j = 0;
+  };
+  const LockedForces &locked_forces() const { return locked; }
 
  protected:
   // settings (pair_style keywords)
@@ -130,6 +137,8 @@ class PairGranVepd : public Pair {
   int rcomm_ksum;              // reverse communication of ksum instead of the tallies
   std::vector<double> ksum;    // per atom: vepd::ParticleStiffness accumulators
   double dt_packing;           // the packing's stability bound at the last run's set-up
+  LockedForces locked;         // its unbonded contact forces then
+  void reduce_locked_forces(double largest, tagint i, tagint j, double sum, double count);
   void check_softening();
   template <int DIM> void eval(bool history_update, bool create);
   void reset_tallies();

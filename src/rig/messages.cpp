@@ -80,6 +80,16 @@ std::string unfinished_full_load(const WheelTrack& r) {
          " s)";
 }
 
+std::string locked_force_warning(double largest, std::int64_t i, std::int64_t j, double load, double limit) {
+  if (!(largest > limit * load)) return "";
+  return "Fix wheel/track: an unbonded contact of the packing (atoms " + std::to_string(i) + " and " +
+         std::to_string(j) + ") pushes with " + g(largest, 4) + " N/m at the start, " + g(largest / load, 3) +
+         " times the wheel's whole load " + g(load, 6) + " N/m: the forces locked into the packing are out of "
+         "proportion to the load, and the run would measure their release, not the load's effect.  Re-pack "
+         "the sample for this parameter file (its contacts' moduli: the overlaps of tools/make_sample.py's "
+         "packing times these stiffnesses give these forces), or check the load";
+}
+
 std::string inside_error(std::int64_t tag, int surface, double overlap_radii, std::int64_t step) {
   return "Fix wheel/track: particle " + std::to_string(tag) + " has passed through " + surface_name(surface) +
          " (its centre is inside it, overlap " + g(overlap_radii, 4) + " radii) at step " + std::to_string(step) +

@@ -24,6 +24,10 @@ std::string full_load_message(const WheelTrack& r, std::int64_t step);
 std::string follow_message(const WheelTrack& r, bool carried, std::int64_t step, double dt);
 // the end of a run whose wheel does not carry the applied full load yet
 std::string unfinished_full_load(const WheelTrack& r);
+// The packing's largest unbonded contact force at the start (per unit thickness, N/m,
+// between atoms i and j) against the wheel's load P: "" up to limit P, else the warning
+// (the run would measure the packing's own relaxation, not the load's effect)
+std::string locked_force_warning(double largest, std::int64_t i, std::int64_t j, double load, double limit = 10.0);
 // a particle whose centre is inside a surface
 std::string inside_error(std::int64_t tag, int surface, double overlap_radii, std::int64_t step);
 // the geometry keywords of a command after read_restart; cmd: the command's settings

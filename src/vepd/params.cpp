@@ -100,4 +100,17 @@ void require_softening(const VepdParams& p, double L, bool shear_too) {
   if (!c.ok_n || (shear_too && !c.ok_s)) fail(c.message);
 }
 
+std::string locked_in_warning(double overlap_max, double r_min, double yield_min, const std::string& file,
+                              double limit) {
+  if (!(yield_min > 0.0) || !(overlap_max > limit * yield_min)) return "";
+  return "the packing's unbonded contacts overlap by up to " + fmt(overlap_max) + " m, " +
+         fmt(overlap_max / yield_min) + " times the smallest normal yield displacement sigma0t L/E0 = " +
+         fmt(yield_min) + " m of its bonds (" + file + "): released, these overlaps stretch the bonds past "
+         "their strength before any load, and the sample breaks up.  The sample does not fit this file's "
+         "moduli and strengths: re-pack it so that its unbonded overlaps stay below about " + fmt(yield_min) +
+         " m (" + fmt(yield_min / r_min) + " of the smaller radius: tools/make_sample.py --max-overlap " +
+         fmt(yield_min / r_min) + " checks it), e.g. settle it under these moduli before the bonds are made, "
+         "or use the parameter file it was packed for";
+}
+
 }  // namespace vepd

@@ -97,4 +97,13 @@ SofteningCheck check_softening(const VepdParams& p, double L);
 // Throws ParameterError if uc_n <= sigma0t L/E0 (and, if shear_too, uc_s <= C0 k_ratio L/E0).
 void require_softening(const VepdParams& p, double L, bool shear_too = false);
 
+// A packing's locked-in forces against its bonds (issue 15): the unbonded (linear-law)
+// contacts' overlaps at the first run, released, stretch the stress-free bonds around
+// them by about as much.  overlap_max: the largest such overlap [m], r_min: the smaller
+// radius of that contact [m]; yield_min: the smallest normal yield displacement
+// sigma0t L / E0 of the intact bonds [m].  "" when overlap_max <= limit * yield_min, else
+// the warning (the packing does not fit these moduli and strengths: re-pack it).
+std::string locked_in_warning(double overlap_max, double r_min, double yield_min, const std::string& file,
+                              double limit = 10.0);
+
 }  // namespace vepd

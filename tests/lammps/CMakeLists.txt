@@ -317,6 +317,8 @@ deck_check(reliability.report_order check_reliability.py report_order reliabilit
 deck_check(reliability.renumber check_reliability.py renumber reliability)
 # the full-load event at the same loading time at any mass scaling (item 3)
 deck_check(reliability.full_load_mscale check_reliability.py full_load_mscale reliability)
+# a parameter file out of proportion to the sample: warnings, no error estimate (item 2)
+deck_check(reliability.stiff_params check_reliability.py stiff_params reliability)
 
 set_property(TEST ${RELIABILITY_TESTS} APPEND PROPERTY LABELS reliability)
 

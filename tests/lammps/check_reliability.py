@@ -131,7 +131,40 @@ def full_load_mscale(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
-CASES = {"report_order": report_order, "renumber": renumber, "full_load_mscale": full_load_mscale}
+def stiff_params(args, c):
+    """Item 2: a parameter file that does not fit the sample.  potentials/AC10.vepd with
+    every modulus x 1000 (tests/lammps/param_files/AC10_moduli_x1000.vepd) on the
+    regression sample: the set-up warns (the bonds, against the unbonded contacts'
+    overlaps; the rig, against the load), and the expected-error report gives no estimate
+    (the parameter file is not the study's).  It used to run on and blow the sample apart
+    (346 of 436 bonds broken within 0.01 s, even at load 0.001) without a word.  AC10.vepd
+    itself: none of this."""
+    work = tempfile.mkdtemp(prefix="asphalt-rel-stiff-")
+    stiff = os.path.join(lmptest.HERE, "param_files", "AC10_moduli_x1000.vepd")
+    for name, params in (("ac10", os.path.join(ROOT, "potentials", "AC10.vepd")), ("stiff", stiff)):
+        r = scene(args, work, name, "-var", "params", params, time="0.0005")
+        out = r.stdout
+        bonds = "WARNING: Pair gran/vepd: the packing's unbonded contacts overlap by up to" in out
+        rig = "WARNING: Fix wheel/track: an unbonded contact of the packing" in out
+        report = [l for l in out.splitlines() if l.startswith("expected error")]
+        other = len(report) == 1 and "no estimate applies: the parameter file differs from the study" in report[0]
+        if name == "stiff":
+            c.true("x 1000: the bonds' warning, with the way out",
+                   bonds and "re-pack it so that its unbonded overlaps stay below" in out)
+            c.true("x 1000: the rig's warning against the load", rig and "times the wheel's whole load 700 N/m" in out)
+            c.true(f"x 1000: the report gives no estimate ({report})", other)
+        else:
+            c.true("AC10: no warning of either", not bonds and not rig)
+            c.true(f"AC10: the report quotes the study ({report})",
+                   len(report) == 1 and "rut depth since first contact within" in report[0])
+    r = scene(args, work, "tiny_load", "-var", "load", "0.001", time="0.0005")
+    c.true("AC10 under a load of 0.001 N/m: the rig's warning (the packing's own forces dominate)",
+           "WARNING: Fix wheel/track: an unbonded contact of the packing" in r.stdout)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {"stiff_params": stiff_params, "report_order": report_order, "renumber": renumber, "full_load_mscale": full_load_mscale}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()

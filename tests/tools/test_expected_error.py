@@ -11,6 +11,9 @@ TOOL = os.path.join(HERE, "..", "..", "tools", "expected_error.py")
 from checks import Checks
 
 check = Checks("expected_error")
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
+import expected_error    # noqa: E402
+STUDY_SHA = expected_error.file_sha256(os.path.join(HERE, "..", "..", "potentials", "AC10.vepd"))
 
 
 def row(ms, frac, err):
@@ -89,6 +92,32 @@ with tempfile.TemporaryDirectory() as d:
     o = run_law(2, 0, path=path)
     check("a study without the keys is law 1: a law-2 run gets no estimate",
           "contact-law version 1, this run uses version 2" in o)
+    # the parameter file must be the study's (issue 15, item 2): by SHA-256; a study without
+    # the key was made with potentials/AC10.vepd
+    ac10 = os.path.join(HERE, "..", "..", "potentials", "AC10.vepd")
+    stiff = os.path.join(HERE, "..", "lammps", "param_files", "AC10_moduli_x1000.vepd")
+
+    def run_params(params, path=path):
+        r = subprocess.run([sys.executable, TOOL, "--scene", "confined", "--study", path, "--mscale", "1e4",
+                            "--dt", "0.5", "--critical", "1", "--params", params], capture_output=True, text=True)
+        check(f"params: exit 0 ({r.stderr.strip()})", r.returncode == 0)
+        return r.stdout
+    o = run_params(ac10)
+    check("a study without params_sha256, the run with potentials/AC10.vepd: studied", "(studied;" in o)
+    o = run_params(stiff)
+    check(f"another parameter file: no estimate applies ({o.strip()[-150:]})",
+          "no estimate applies: the parameter file differs from the study's" in o and "within" not in o)
+    hpath = os.path.join(d, "hashed.json")
+    with open(hpath, "w") as f:
+        json.dump(dict(study, params_sha256="0" * 64), f)
+    o = run_params(ac10, path=hpath)
+    check("the study's params_sha256 decides", "the parameter file differs from the study's" in o)
+    o = run_params(os.path.join(d, "no_such.vepd"))
+    check("an unreadable parameter file: no estimate, says why", "no estimate applies" in o and "cannot be read" in o)
+    for name in ("confined", "unconfined", "unconfined_cyclic"):
+        with open(os.path.join(HERE, "..", "..", "tools", "accuracy", name + ".json")) as f:
+            key = json.load(f).get("params_sha256")
+        check(f"tools/accuracy/{name}.json: made with potentials/AC10.vepd", key == STUDY_SHA)
     # cyclic loading: the per-pass peak error of a cyclic study
     cyc = dict(study, runs=[dict(row(1, 0.5, 0.0), peak_max=0.0, peak_passes=5),
                             dict(row(10, 0.5, 0.7), peak_max=0.003, peak_passes=5), row(100, 0.5, 0.9)])

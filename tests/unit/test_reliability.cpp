@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "rig/messages.h"
 #include "vepd/param_file.h"
+#include "vepd/params.h"
 
 #ifndef POTENTIALS_DIR
 #error "POTENTIALS_DIR must point to potentials/"
@@ -151,6 +153,29 @@ TEST(ReliabilityParamFile, TenThousandMutationsOfAC10) {
   EXPECT_GT(accepted, 100);    // comments and harmless edits are accepted
   EXPECT_GT(refused_n, 5000);
   std::printf("mutations: %d accepted, %d refused\n", accepted, refused_n);
+}
+
+// Item 2: a packing out of proportion to its parameter file.  The bonds: the unbonded
+// contacts' largest overlap against the bonds' smallest normal yield displacement (the
+// regression sample: 1.46e-5 m against 1.26e-5 m with AC10.vepd, 1.26e-8 m with every
+// modulus x 1000); the rig: the largest unbonded force against the load.
+TEST(ReliabilityPacking, LockedInOverlapsAgainstTheBonds) {
+  EXPECT_EQ(locked_in_warning(1.46e-5, 1e-3, 1.26e-5, "AC10.vepd"), "");
+  EXPECT_EQ(locked_in_warning(1.2e-4, 1e-3, 1.26e-5, "AC10.vepd"), "");     // 9.5 x: below 10
+  const std::string w = locked_in_warning(1.46e-5, 1e-3, 1.26e-8, "stiff.vepd");
+  EXPECT_NE(w.find("1158.73 times the smallest normal yield displacement"), std::string::npos) << w;
+  EXPECT_NE(w.find("tools/make_sample.py --max-overlap 1.26e-05"), std::string::npos) << w;
+  EXPECT_EQ(locked_in_warning(1.0, 1e-3, 0.0, "no bonds.vepd"), "");          // no intact bond
+}
+
+TEST(ReliabilityPacking, LockedInForceAgainstTheLoad) {
+  EXPECT_EQ(rig::locked_force_warning(2163.0, 27, 38, 700.0), "");           // AC10 on the regression sample
+  const std::string w = rig::locked_force_warning(2.163e6, 27, 38, 700.0);
+  EXPECT_EQ(w.rfind("Fix wheel/track: an unbonded contact of the packing (atoms 27 and 38) pushes with 2.163e+06 N/m "
+                    "at the start, 3.09e+03 times the wheel's whole load 700 N/m", 0),
+            0u)
+      << w;
+  EXPECT_NE(rig::locked_force_warning(2163.0, 27, 38, 0.001), "");
 }
 
 }  // namespace
