@@ -319,6 +319,8 @@ deck_check(reliability.renumber check_reliability.py renumber reliability)
 deck_check(reliability.full_load_mscale check_reliability.py full_load_mscale reliability)
 # a parameter file out of proportion to the sample: warnings, no error estimate (item 2)
 deck_check(reliability.stiff_params check_reliability.py stiff_params reliability)
+# a run killed between restart files and resumed: every row and frame once, the log kept (item 4)
+deck_check(reliability.resume_outputs check_reliability.py resume_outputs reliability)
 
 set_property(TEST ${RELIABILITY_TESTS} APPEND PROPERTY LABELS reliability)
 

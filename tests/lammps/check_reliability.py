@@ -164,7 +164,71 @@ def stiff_params(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
-CASES = {"stiff_params": stiff_params, "report_order": report_order, "renumber": renumber, "full_load_mscale": full_load_mscale}
+def resume_outputs(args, c):
+    """Item 4: a run killed between two restart files (kill -9) and resumed (-var resume
+    yes) has every row and frame from step 0 exactly once, in order, in PREFIX.rut.dat,
+    PREFIX.rig.dat and both dumps, and the log of the first part is still there (the deck
+    appends the resumed part to PREFIX.log).  The dumps, rig.dat and the log used to be
+    written again from the restart step, the frames before it lost."""
+    import signal
+    import time as clock
+    work = tempfile.mkdtemp(prefix="asphalt-rel-resume-")
+    prefix = os.path.join(work, "out")
+    every, dump, restart = 200, 400, 2000
+    base = [*lmptest.shlex.split(args.lmp), "-in", "in.confined", "-var", "sample", SAMPLE, "-var", "time", "2",
+            "-var", "prefix", prefix, "-var", "every", str(every), "-var", "dump", str(dump),
+            "-var", "restart", str(restart), "-nocite", "-screen", "none"]
+    deck_dir = os.path.join(ROOT, "examples", "confined")
+    first = subprocess.Popen(base + ["-log", prefix + ".log"], cwd=deck_dir, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL)
+
+    def past_second_restart():
+        # the restart file at 2 * restart is complete once a later row is printed
+        if not os.path.exists(f"{prefix}.restart.{2 * restart}") or not os.path.exists(prefix + ".rut.dat"):
+            return False
+        rows = [l.split()[0] for l in open(prefix + ".rut.dat") if l.strip() and not l.startswith("#")]
+        return bool(rows) and float(rows[-1]) > 2 * restart
+    t0 = clock.time()
+    while first.poll() is None and not past_second_restart() and clock.time() - t0 < 600:
+        clock.sleep(0.02)
+    killed = first.poll() is None
+    if killed:
+        os.kill(first.pid, signal.SIGKILL)
+    first.wait()
+    restarts = sorted(int(f.rsplit(".", 1)[1]) for f in os.listdir(work) if f.startswith("out.restart."))
+    rows_before = [float(l.split()[0]) for l in open(prefix + ".rut.dat") if l.strip() and not l.startswith("#")]
+    c.true(f"the first part was killed between restart files (restarts {restarts}, last row {rows_before[-1]:g})",
+           killed and len(restarts) >= 2 and rows_before[-1] < restarts[-1] + restart)
+    log_first = open(prefix + ".log").read()
+    r = subprocess.run(base + ["-var", "resume", "yes", "-log", "none"], cwd=deck_dir, capture_output=True,
+                       text=True, timeout=900)
+    c.true(f"the resumed run completes ({r.returncode})", r.returncode == 0)
+    if r.returncode != 0:
+        sys.stdout.write(r.stdout[-3000:] + r.stderr[-2000:])
+    log = open(prefix + ".log").read()
+    c.true("the log of the first part is still there, the resumed part appended to it",
+           log.startswith(log_first[:2000]) and len(log) > len(log_first) and "wheel-tracking run done" in log)
+    c.true("the resumed part's trim report in the log, once", sum(l.startswith("trim_rows.py: ") for l in log.splitlines()) == 4)
+    m = [l for l in log.splitlines() if l.startswith("wheel-tracking run done")]
+    d = asphalt_io.read_table(prefix + ".rut.dat", arrays=False)
+    last = int(d["step"][-1])
+
+    def series(name, steps, interval):
+        want = list(range(0, last + 1, interval))
+        c.true(f"{name}: every {interval} steps from 0 to {last}, each once, in order "
+               f"({len(steps)} of {len(want)}; {sorted({s for s in steps if steps.count(s) > 1})[:5]} twice)",
+               [int(s) for s in steps] == want)
+    c.true(f"the run reached its end ({m[-1] if m else None})", bool(m) and last > restarts[-1])
+    series("rut.dat", d["step"], every)
+    series("rig.dat", asphalt_io.read_table(prefix + ".rig.dat", arrays=False)["step"], dump)
+    for dump_file in ("atoms.dump", "bonds.dump"):
+        steps = [fr.step for fr in asphalt_io.read_dump(f"{prefix}.{dump_file}", arrays=False)]
+        series(dump_file, steps, dump)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {"resume_outputs": resume_outputs, "stiff_params": stiff_params, "report_order": report_order, "renumber": renumber, "full_load_mscale": full_load_mscale}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()
