@@ -16,6 +16,9 @@
                                            'tool.py: message' and exit status 1
   output_path(path, option)                an output file's path, checked before the work:
                                            its folder exists and is writable (InputError)
+  path_arg(value)                          a path option's value, or env:NAME[suffix]: the
+                                           path in the environment (how the decks pass paths
+                                           that may hold spaces: `shell putenv`)
   pyplot()                                 matplotlib's pyplot, drawing to files only
   save_figure(fig, path, dpi=110)          lay out, write and close a figure
 
@@ -27,6 +30,7 @@ number per name.  Scripts in this folder import this module directly (Python put
 script's folder on its path); the tests find it through PYTHONPATH (set by CTest).
 Standard library only, numpy when arrays are asked for."""
 
+import argparse
 import os
 import sys
 from collections import namedtuple
@@ -309,6 +313,25 @@ def output_path(path, option="--out"):
     if os.path.isdir(path):
         raise InputError(f"{option} {path} is a folder, not a file name")
     return path
+
+
+def path_arg(value):
+    """A path option's value: the path as given, or env:NAME followed by an optional
+    suffix (env:ASPHALT_PREFIX.rut.dat): the value of the environment variable NAME plus
+    the suffix.  LAMMPS's `shell` joins its words and hands the line to a shell, which
+    splits a path with spaces again; the decks set such paths with `shell putenv` (one
+    quoted word) and pass their names.  For argparse: type=asphalt_io.path_arg."""
+    if not value.startswith("env:"):
+        return value
+    name = value[4:]
+    k = 0
+    while k < len(name) and (name[k] == "_" or name[k].isalnum()):
+        k += 1
+    if k == 0 or name[0].isdigit():
+        raise argparse.ArgumentTypeError(f"{value!r}: env: needs an environment variable name")
+    if name[:k] not in os.environ:
+        raise argparse.ArgumentTypeError(f"{value!r}: the environment variable {name[:k]} is not set")
+    return os.environ[name[:k]] + name[k:]
 
 
 def pyplot():

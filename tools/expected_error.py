@@ -22,6 +22,7 @@ import json
 import os
 import sys
 
+import asphalt_io
 from write_manifest import sha256 as file_sha256    # the manifest's hash of the parameter file
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -65,10 +66,11 @@ def main(argv=None):
     p.add_argument("--loading", default="static", choices=("static", "cyclic"))
     p.add_argument("--law", type=float, default=None, help="the run's contact-law version (vepd::kLawVersion)")
     p.add_argument("--gravity", type=float, default=None, help="the run's gravity (m/s^2 on the real masses)")
-    p.add_argument("--params", default=None, help="the run's parameter file (compared with the study's by SHA-256)")
-    p.add_argument("--study", default=None,
+    p.add_argument("--params", default=None, type=asphalt_io.path_arg,
+                   help="the run's parameter file (compared with the study's by SHA-256)")
+    p.add_argument("--study", default=None, type=asphalt_io.path_arg,
                    help="default: tools/accuracy/<scene>.json, cyclic: tools/accuracy/<scene>_cyclic.json")
-    p.add_argument("--out", default=None,
+    p.add_argument("--out", default=None, type=asphalt_io.path_arg,
                    help="write the line to this file as a LAMMPS print command instead of to stdout (the deck "
                         "includes it: LAMMPS prints it to the screen and the log, in order with its own "
                         "buffered output)")

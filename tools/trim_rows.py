@@ -8,6 +8,9 @@ calls it when it resumes (-var resume yes):
   trim_rows.py --step STEP [--table FILE ...] [--dump FILE ...] [--log FILE] [--out FILE]
   trim_rows.py FILE STEP                      (one table; the older form)
 
+A path may be given as env:NAME[suffix] (asphalt_io.path_arg: how the deck passes paths
+that may hold spaces).
+
 --log FILE: the run's own log, which the resumed run appends to: if it lacks the first
 part (LAMMPS empties the file it is given with -log when it starts), say so.  --out FILE:
 write the report as LAMMPS print commands to FILE, which the deck includes (LAMMPS then
@@ -17,6 +20,8 @@ to stdout.  A file that does not exist is left alone (nothing written yet)."""
 import argparse
 import os
 import sys
+
+import asphalt_io
 
 
 def trim_table(path, step):
@@ -70,10 +75,10 @@ def main(argv=None):
         argv = ["--table", argv[0], "--step", argv[1]]
     p = argparse.ArgumentParser(prog="trim_rows.py")
     p.add_argument("--step", type=float, required=True)
-    p.add_argument("--table", action="append", default=[])
-    p.add_argument("--dump", action="append", default=[])
-    p.add_argument("--log", default=None)
-    p.add_argument("--out", default=None)
+    p.add_argument("--table", action="append", default=[], type=asphalt_io.path_arg)
+    p.add_argument("--dump", action="append", default=[], type=asphalt_io.path_arg)
+    p.add_argument("--log", default=None, type=asphalt_io.path_arg)
+    p.add_argument("--out", default=None, type=asphalt_io.path_arg)
     a = p.parse_args(argv)
     if a.out and not os.path.isdir(os.path.dirname(os.path.abspath(a.out))):
         sys.exit(f"trim_rows.py: --out {a.out}: the output folder {os.path.dirname(os.path.abspath(a.out))} "

@@ -9,7 +9,8 @@ commit (from the git checkout the tools are in, or from the BUILD_INFO file that
 `cmake --install` puts next to an installed copy), the LAMMPS version the deck runs on,
 the SHA-256 of the parameter file and of the sample, the sample's seed (from its header,
 as tools/make_sample.py writes it), and every further --key value pair (the deck's
-numerics: mscale, dt, dtfrac, load, loading, ...) as given.
+numerics: mscale, dt, dtfrac, load, loading, ...) as given.  A path may be given as
+env:NAME[suffix] (asphalt_io.path_arg: how the decks pass paths that may hold spaces).
 """
 import argparse
 import datetime
@@ -20,6 +21,8 @@ import re
 import socket
 import subprocess
 import sys
+
+import asphalt_io
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -76,9 +79,9 @@ def value(text):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--params", required=True)
-    ap.add_argument("--sample", required=True)
+    ap.add_argument("--out", required=True, type=asphalt_io.path_arg)
+    ap.add_argument("--params", required=True, type=asphalt_io.path_arg)
+    ap.add_argument("--sample", required=True, type=asphalt_io.path_arg)
     ap.add_argument("--lammps-version", required=True, type=int)
     args, rest = ap.parse_known_args()
     if len(rest) % 2 or any(not k.startswith("--") for k in rest[::2]):

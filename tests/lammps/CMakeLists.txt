@@ -321,6 +321,8 @@ deck_check(reliability.full_load_mscale check_reliability.py full_load_mscale re
 deck_check(reliability.stiff_params check_reliability.py stiff_params reliability)
 # a run killed between restart files and resumed: every row and frame once, the log kept (item 4)
 deck_check(reliability.resume_outputs check_reliability.py resume_outputs reliability)
+# parameter file, sample and prefix in a folder with spaces (item 8)
+deck_check(reliability.spaces check_reliability.py spaces reliability)
 
 set_property(TEST ${RELIABILITY_TESTS} APPEND PROPERTY LABELS reliability)
 

@@ -15,11 +15,11 @@ ROOT = os.path.abspath(os.path.join(lmptest.HERE, "..", ".."))
 SAMPLE = os.path.join(lmptest.HERE, "regression", "sample_60x25_s1.data")
 
 
-def scene(args, work, prefix, *extra, scene="confined", np=1, time="0.002", stdout=None, check=True):
+def scene(args, work, prefix, *extra, scene="confined", np=1, time="0.002", stdout=None, check=True, sample=SAMPLE):
     """examples/<scene>/in.<scene> on the regression sample; stdout to a file (as a user's
     `lmp ... > out.txt`, where LAMMPS buffers its screen output) or captured."""
     cmd = [] if np == 1 else lmptest.mpi_prefix(args.mpiexec, np)
-    cmd += [*lmptest.shlex.split(args.lmp), "-in", f"in.{scene}", "-var", "sample", SAMPLE, "-var", "time", time,
+    cmd += [*lmptest.shlex.split(args.lmp), "-in", f"in.{scene}", "-var", "sample", sample, "-var", "time", time,
             "-var", "prefix", os.path.join(work, prefix), "-log", os.path.join(work, prefix + ".log"), "-nocite",
             *extra]
     deck_dir = os.path.join(ROOT, "examples", scene)
@@ -228,7 +228,44 @@ def resume_outputs(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
-CASES = {"resume_outputs": resume_outputs, "stiff_params": stiff_params, "report_order": report_order, "renumber": renumber, "full_load_mscale": full_load_mscale}
+def spaces(args, c):
+    """Item 8: paths with spaces.  potentials/AC10.vepd and the regression sample copied
+    into a folder whose name has spaces, -var params, -var sample and -var prefix in it:
+    the confined deck runs (with dumps) and writes its manifest, its expected-error line
+    (the study's parameter file: its estimate) and every output there.  It used to stop
+    at pair_coeff ("got 6 arguments"), and the Python tools called through `shell` got
+    the paths split in words."""
+    import json
+    work = os.path.join(tempfile.mkdtemp(prefix="asphalt-rel-spaces-"), "a folder with  spaces")
+    os.makedirs(work)
+    params = os.path.join(work, "AC10 copy.vepd")
+    sample = os.path.join(work, "the sample.data")
+    shutil.copy(os.path.join(ROOT, "potentials", "AC10.vepd"), params)
+    shutil.copy(SAMPLE, sample)
+    r = scene(args, work, "my run", "-var", "params", params, "-var", "dump", "10", "-var", "every", "10",
+              check=False, sample=sample)
+    c.true(f"the deck completes (exit {r.returncode})", r.returncode == 0 and "wheel-tracking run done" in r.stdout)
+    if r.returncode != 0:
+        sys.stdout.write(r.stdout[-3000:])
+    prefix = os.path.join(work, "my run")
+    report = [l for l in r.stdout.splitlines() if l.startswith("expected error")]
+    c.true(f"the expected-error line, with the study's estimate ({report})",
+           len(report) == 1 and "rut depth since first contact within" in report[0])
+    try:
+        m = json.load(open(prefix + ".manifest.json"))
+    except OSError:
+        m = {}
+    c.true("the manifest names the files with spaces",
+           m.get("parameter_file", {}).get("path") == params and m.get("sample", {}).get("path") == sample)
+    for suffix in (".rut.dat", ".rig.dat", ".atoms.dump", ".bonds.dump", ".log", ".error.in"):
+        c.true(f"{suffix} in the folder", os.path.exists(prefix + suffix))
+    if os.path.exists(prefix + ".atoms.dump"):
+        c.true("the dump has frames", len(list(asphalt_io.read_dump(prefix + ".atoms.dump", arrays=False))) > 1)
+    if not args.keep:
+        shutil.rmtree(os.path.dirname(work), ignore_errors=True)
+
+
+CASES = {"spaces": spaces, "resume_outputs": resume_outputs, "stiff_params": stiff_params, "report_order": report_order, "renumber": renumber, "full_load_mscale": full_load_mscale}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()

@@ -192,5 +192,17 @@ png = asphalt_io.save_figure(fig, os.path.join(work, "line.png"), dpi=50)
 check("save_figure(): the PNG written and the figure closed", png == os.path.join(work, "line.png")
       and open(png, "rb").read(8) == b"\x89PNG\r\n\x1a\n" and not plt.fignum_exists(fig.number))
 
+# path_arg: env:NAME[suffix] (the decks pass paths that may hold spaces through the environment)
+os.environ["ASPHALT_TEST_PREFIX"] = "/a dir/with  spaces/out"
+check("path_arg: a plain path as it is", asphalt_io.path_arg("x y/z.dat") == "x y/z.dat")
+check("path_arg: env:NAME plus a suffix",
+      asphalt_io.path_arg("env:ASPHALT_TEST_PREFIX.rut.dat") == "/a dir/with  spaces/out.rut.dat")
+for bad in ("env:", "env:NOT_SET_ASPHALT_X"):
+    try:
+        asphalt_io.path_arg(bad)
+        check(f"path_arg({bad!r}) refused", False)
+    except Exception as e:    # argparse.ArgumentTypeError: argparse prints it as the option's error
+        check(f"path_arg({bad!r}) refused: {e}", "env" in str(e))
+
 shutil.rmtree(work, ignore_errors=True)
 check.finish()
