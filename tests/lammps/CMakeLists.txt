@@ -266,13 +266,22 @@ add_test(NAME scene.error.gravity
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/examples/unconfined)
 set_tests_properties(scene.error.gravity PROPERTIES LABELS "error"
   PASS_REGULAR_EXPRESSION "ERROR: gravity = -1 must be >= 0 \\(m/s\\^2 on the real masses; 0: no weight\\)")
-# a run whose manifest cannot be written stops (shell itself only warns)
+# a run whose manifest cannot be written stops (shell itself only warns): here the tools
+# are not where -var tools says
 add_test(NAME scene.error.manifest
+         COMMAND lmp -in in.confined -var sample ${CMAKE_CURRENT_SOURCE_DIR}/regression/sample_60x25_s1.data
+                 -var time 0.0005 -var prefix ${CMAKE_CURRENT_BINARY_DIR}/manifest_error
+                 -var tools ${CMAKE_CURRENT_BINARY_DIR}/no-such-tools -log none -nocite
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/examples/confined)
+set_tests_properties(scene.error.manifest PROPERTIES LABELS "error"
+  PASS_REGULAR_EXPRESSION "ERROR: tools/write_manifest.py did not write .*manifest_error.manifest.json")
+# a prefix in a folder that does not exist: the deck's own log (PREFIX.log) cannot be opened
+add_test(NAME scene.error.output_folder
          COMMAND lmp -in in.confined -var sample ${CMAKE_CURRENT_SOURCE_DIR}/regression/sample_60x25_s1.data
                  -var time 0.0005 -var prefix ${CMAKE_CURRENT_BINARY_DIR}/no-such-folder/out -log none -nocite
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/examples/confined)
-set_tests_properties(scene.error.manifest PROPERTIES LABELS "error"
-  PASS_REGULAR_EXPRESSION "write_manifest: the output folder .*no-such-folder does not exist.*ERROR: tools/write_manifest.py did not write")
+set_tests_properties(scene.error.output_folder PROPERTIES LABELS "error"
+  PASS_REGULAR_EXPRESSION "ERROR.*Cannot open logfile .*no-such-folder/out.log")
 
 # --- issue 15 "Nothing silent": every rule of docs/input-checks.md that it added --------
 # (ctest -L reliability runs them; each test below gets the label at the end of the section)
