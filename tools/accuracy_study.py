@@ -142,17 +142,18 @@ def plot(table, scene, t_load, png):
 
 
 def physics_of(prefix, law_given=None):
-    """(contact-law version, gravity) of a run: from the deck's last line in its log (or
-    law_given, for runs of a deck that did not print it) and its manifest
-    (tools/expected_error.py quotes a study only for runs of the same)."""
+    """(contact-law version, gravity, the parameter file's SHA-256) of a run: from the
+    deck's last line in its log (or law_given, for runs of a deck that did not print it)
+    and its manifest (tools/expected_error.py quotes a study only for runs of the same)."""
     with open(prefix + ".log") as f:
         m = re.search(r"^wheel-tracking run done: .*contact law version (\d+)", f.read(), re.M)
     with open(prefix + ".manifest.json") as f:
-        gravity = json.load(f)["numerics"]["gravity"]
+        manifest = json.load(f)
+    gravity, params_sha = manifest["numerics"]["gravity"], manifest["parameter_file"]["sha256"]
     if m is None and law_given is None:
         raise asphalt_io.InputError(f"{prefix}.log: no 'contact law version' in the deck's last line "
                                     f"(a run of an older deck: give --law-version)")
-    return int(m.group(1)) if m else law_given, float(gravity)
+    return int(m.group(1)) if m else law_given, float(gravity), params_sha
 
 
 def main(argv=None):
@@ -226,12 +227,12 @@ def main(argv=None):
     # every run of the ladder must be of one physics (a reused run may be older)
     physics = {physics_of(f"{a.out}_{k}", a.law_version) for k in range(len(results))}
     if len(physics) != 1:
-        raise asphalt_io.InputError(f"the runs of {a.out} mix contact laws or gravities {sorted(physics)}: "
-                                    f"delete the older runs' files and run the study again")
-    law, gravity = physics.pop()
+        raise asphalt_io.InputError(f"the runs of {a.out} mix contact laws, gravities or parameter files "
+                                    f"{sorted(physics)}: delete the older runs' files and run the study again")
+    law, gravity, params_sha = physics.pop()
     with open(a.out + ".json", "w") as f:
         json.dump({"scene": a.scene, "loading": a.loading, "sample": os.path.basename(a.sample), "time": a.time,
-                   "law_version": law, "gravity": gravity,
+                   "law_version": law, "gravity": gravity, "params_sha256": params_sha,
                    "final_rut_reference": float(ref["rut_contact"][-1]), "runs": table}, f, indent=1)
     plot(table, a.scene, a.time, a.out + ".png")
     print(f"table: {a.out}.md, {a.out}.json, plot: {a.out}.png", file=sys.stderr)

@@ -266,13 +266,22 @@ add_test(NAME scene.error.gravity
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/examples/unconfined)
 set_tests_properties(scene.error.gravity PROPERTIES LABELS "error"
   PASS_REGULAR_EXPRESSION "ERROR: gravity = -1 must be >= 0 \\(m/s\\^2 on the real masses; 0: no weight\\)")
-# a run whose manifest cannot be written stops (shell itself only warns)
+# a run whose manifest cannot be written stops (shell itself only warns): here the tools
+# are not where -var tools says
 add_test(NAME scene.error.manifest
+         COMMAND lmp -in in.confined -var sample ${CMAKE_CURRENT_SOURCE_DIR}/regression/sample_60x25_s1.data
+                 -var time 0.0005 -var prefix ${CMAKE_CURRENT_BINARY_DIR}/manifest_error
+                 -var tools ${CMAKE_CURRENT_BINARY_DIR}/no-such-tools -log none -nocite
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/examples/confined)
+set_tests_properties(scene.error.manifest PROPERTIES LABELS "error"
+  PASS_REGULAR_EXPRESSION "ERROR: tools/write_manifest.py did not write .*manifest_error.manifest.json")
+# a prefix in a folder that does not exist: the deck's own log (PREFIX.log) cannot be opened
+add_test(NAME scene.error.output_folder
          COMMAND lmp -in in.confined -var sample ${CMAKE_CURRENT_SOURCE_DIR}/regression/sample_60x25_s1.data
                  -var time 0.0005 -var prefix ${CMAKE_CURRENT_BINARY_DIR}/no-such-folder/out -log none -nocite
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/examples/confined)
-set_tests_properties(scene.error.manifest PROPERTIES LABELS "error"
-  PASS_REGULAR_EXPRESSION "write_manifest: the output folder .*no-such-folder does not exist.*ERROR: tools/write_manifest.py did not write")
+set_tests_properties(scene.error.output_folder PROPERTIES LABELS "error"
+  PASS_REGULAR_EXPRESSION "ERROR.*Cannot open logfile .*no-such-folder/out.log")
 
 # --- issue 15 "Nothing silent": every rule of docs/input-checks.md that it added --------
 # (ctest -L reliability runs them; each test below gets the label at the end of the section)
@@ -315,6 +324,14 @@ scene_var_error(dtfrac_above_one dtfrac 2 "WARNING: dtfrac = 2 is above 1" -var 
 deck_check(reliability.report_order check_reliability.py report_order reliability)
 # the bonds follow the atoms when their IDs change (item 1)
 deck_check(reliability.renumber check_reliability.py renumber reliability)
+# the full-load event at the same loading time at any mass scaling (item 3)
+deck_check(reliability.full_load_mscale check_reliability.py full_load_mscale reliability)
+# a parameter file out of proportion to the sample: warnings, no error estimate (item 2)
+deck_check(reliability.stiff_params check_reliability.py stiff_params reliability)
+# a run killed between restart files and resumed: every row and frame once, the log kept (item 4)
+deck_check(reliability.resume_outputs check_reliability.py resume_outputs reliability)
+# parameter file, sample and prefix in a folder with spaces (item 8)
+deck_check(reliability.spaces check_reliability.py spaces reliability)
 
 set_property(TEST ${RELIABILITY_TESTS} APPEND PROPERTY LABELS reliability)
 
