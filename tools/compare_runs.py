@@ -6,7 +6,7 @@ The first run is the reference; the others are reported against it, over the loa
 time all runs cover.
 
   compare_runs.py REF.rut.dat RUN.rut.dat [...] [--labels a,b,...] [--times 10,50,100]
-                  [--rut 0.02] [--json OUT.json]
+                  [--rut 0.02] [--until T] [--json OUT.json]
 
 Prints a markdown table.  Rut depths are the rut depth since first contact (rut_contact,
 the quantity whose numerical error docs/accuracy.md bounds)."""
@@ -32,8 +32,10 @@ def time_to(t, y, level):
     return float(t[k - 1] + (level - y[k - 1]) * (t[k] - t[k - 1]) / (y[k] - y[k - 1]))
 
 
-def summary(path, times, rut_level):
+def summary(path, times, rut_level, until=None):
     d = asphalt_io.read_table(path, need=("t", "rut_contact"))
+    keep = len(d["t"]) if until is None else int(np.searchsorted(np.asarray(d["t"], float), until, side="right"))
+    d = {k: v[:keep] for k, v in d.items()}
     t, rut = np.asarray(d["t"], float), np.asarray(d["rut_contact"], float)
     out = {"file": path, "t_end": float(t[-1]), "rut_end": float(rut[-1]),
            "time_to_rut": time_to(t, rut, rut_level)}
@@ -66,6 +68,8 @@ def main(argv=None):
     p.add_argument("--labels", default=None, help="comma-separated names of the runs")
     p.add_argument("--times", default="10,50,100", help="loading times (s) to compare the rut depth at")
     p.add_argument("--rut", type=float, default=0.02, help="the rut depth whose time is compared (m)")
+    p.add_argument("--until", type=float, default=None,
+                   help="compare over the loading up to this time only (flow numbers depend on the record's length)")
     p.add_argument("--json", default=None)
     a = p.parse_args(argv)
     if a.json:
@@ -74,7 +78,7 @@ def main(argv=None):
     if len(labels) != len(a.runs):
         raise asphalt_io.InputError(f"--labels has {len(labels)} names for {len(a.runs)} runs")
     times = [float(x) for x in a.times.split(",") if x]
-    rows = [summary(r, times, a.rut) for r in a.runs]
+    rows = [summary(r, times, a.rut, a.until) for r in a.runs]
     ref = rows[0]
     head = ["run", "loading time (s)", "rut at end (mm)", f"time to {a.rut * 1000:g} mm (s)"] + \
         [f"rut at {x:g} s (mm)" for x in times] + ["flow number, min rate (s)", "flow number, Francken (s)",

@@ -4,7 +4,9 @@ x, y and radius (or diameter) per disk, the lowest disk edge min(y - R) above th
 among the disks whose centre lies within --band of the sample's left (right) side.
 Unconfined samples without self-weight rotate their halves up off the plate (issue 17).
 
-  side_lift.py DUMP [...] --plate-y Y --xlo XLO --xhi XHI [--band 0.02]
+  side_lift.py DUMP [...] --plate-y=Y --xlo=XLO --xhi=XHI [--band 0.02]
+
+(with "=": a negative value such as --plate-y=-1.2e-05 is then not taken for an option)
 
 --plate-y, --xlo, --xhi: the plate's top and the sample's sides at the start (the rig's
 set-up line in the log: 'fix wheel/track: ... sample x [XLO, XHI] ... plate y Y').

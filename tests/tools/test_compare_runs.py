@@ -43,6 +43,11 @@ with tempfile.TemporaryDirectory() as d:
     check("bonds broken at the end", res["ref"]["broken_end"] == 3 and res["deeper"]["broken_end"] == 5)
     check("a decelerating curve has no flow number within its record",
           res["ref"]["flow_rate"] is None and res["ref"]["flow_francken"] is None)
+    out2 = os.path.join(d, "u.json")
+    r = subprocess.run([sys.executable, TOOL, a, b, "--until", "100", "--json", out2], capture_output=True, text=True)
+    res2 = list(json.load(open(out2))["runs"].values())
+    check("--until cuts every record there", abs(res2[0]["t_end"] - 100.0) < 1e-9 and abs(res2[1]["t_end"] - 100.0) < 1e-9
+          and abs(res2[0]["rut_end"] - 0.02 * np.sqrt(0.5)) < 1e-11)
     r = subprocess.run([sys.executable, TOOL, a, b, "--labels", "one"], capture_output=True, text=True)
     check("labels must match the runs: a clear error", r.returncode != 0 and "--labels has 1 names for 2 runs"
           in r.stderr + r.stdout)
