@@ -215,13 +215,9 @@ endforeach()
 # --- the seed's scene decks on a small generated sample, serial and 2 ranks -------------
 deck_check(scene.confined check_scenes.py confined mpi scene)
 deck_check(scene.unconfined check_scenes.py unconfined mpi scene)
-deck_check(scene.resume check_scenes.py resume scene)
-deck_check(scene.dtfrac check_scenes.py dtfrac scene)
-deck_check(scene.defaults check_scenes.py defaults scene)
-deck_check(scene.stop_rut check_scenes.py stop_rut scene)
-deck_check(scene.lost check_scenes.py lost scene)
-deck_check(scene.frames check_scenes.py frames scene)
-deck_check(scene.gravity check_scenes.py gravity scene)
+foreach(case resume dtfrac defaults stop_rut lost frames gravity)
+  deck_check(scene.${case} check_scenes.py ${case} scene)
+endforeach()
 
 # --- stability on stiff and extreme scenes (tools/stability_suite.py) ------------------
 deck_check(stability.suite check_stability.py suite stability)
@@ -320,18 +316,13 @@ scene_var_error(pulse_name pulse sine "ERROR: pulse = sine must be haversine or 
 scene_var_error(resume_name resume maybe "ERROR: resume = maybe must be yes or no \\(-var resume\\)")
 scene_var_error(dtfrac_above_one dtfrac 2 "WARNING: dtfrac = 2 is above 1" -var time 0
                 -var prefix ${CMAKE_CURRENT_BINARY_DIR}/dtfrac_above_one)
-# the end-of-run report: once, in order, with stdout a file (item 10)
-deck_check(reliability.report_order check_reliability.py report_order reliability)
-# the bonds follow the atoms when their IDs change (item 1)
-deck_check(reliability.renumber check_reliability.py renumber reliability)
-# the full-load event at the same loading time at any mass scaling (item 3)
-deck_check(reliability.full_load_mscale check_reliability.py full_load_mscale reliability)
-# a parameter file out of proportion to the sample: warnings, no error estimate (item 2)
-deck_check(reliability.stiff_params check_reliability.py stiff_params reliability)
-# a run killed between restart files and resumed: every row and frame once, the log kept (item 4)
-deck_check(reliability.resume_outputs check_reliability.py resume_outputs reliability)
-# parameter file, sample and prefix in a folder with spaces (item 8)
-deck_check(reliability.spaces check_reliability.py spaces reliability)
+# check_reliability.py's cases: the end-of-run report once and in order with stdout a
+# file (item 10); the bonds follow renumbered atoms (1); the full-load event at the same
+# loading time at any mass scaling (3); a parameter file out of proportion to the sample
+# (2); a run killed between restart files and resumed (4); paths with spaces (8)
+foreach(case report_order renumber full_load_mscale stiff_params resume_outputs spaces)
+  deck_check(reliability.${case} check_reliability.py ${case} reliability)
+endforeach()
 
 set_property(TEST ${RELIABILITY_TESTS} APPEND PROPERTY LABELS reliability)
 
