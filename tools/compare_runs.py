@@ -6,9 +6,10 @@ The first run is the reference; the others are reported against it, over the loa
 time all runs cover.
 
   compare_runs.py REF.rut.dat RUN.rut.dat [...] [--labels a,b,...] [--times 10,50,100]
-                  [--rut 0.02] [--until T] [--json OUT.json]
+                  [--rut 0.02] [--until T] [--json OUT.json] [--plot OUT.png]
 
-Prints a markdown table.  Rut depths are the rut depth since first contact (rut_contact,
+Prints a markdown table; --plot draws the rut depths against loading time, each run's
+time to the rut level marked.  Rut depths are the rut depth since first contact (rut_contact,
 the quantity whose numerical error docs/accuracy.md bounds)."""
 
 import argparse
@@ -62,6 +63,24 @@ def fmt(v, scale=1.0, digits=4):
     return f"{v * scale:.{digits}g}"
 
 
+def plot(path, runs, labels, rows, rut_level, until):
+    plt = asphalt_io.pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    for run, lab, r in zip(runs, labels, rows):
+        d = asphalt_io.read_table(run, need=("t", "rut_contact"))
+        t, rut = np.asarray(d["t"], float), np.asarray(d["rut_contact"], float)
+        keep = t <= (until if until is not None else np.inf)
+        line, = ax.plot(t[keep], 1000 * rut[keep], lw=1.2, label=lab)
+        if not math.isnan(r["time_to_rut"]):
+            ax.axvline(r["time_to_rut"], color=line.get_color(), ls=":", lw=0.8)
+    ax.axhline(1000 * rut_level, color="0.6", lw=0.6)
+    ax.set_xlabel("loading time (s)")
+    ax.set_ylabel("rut depth since first contact (mm)")
+    ax.legend(title=f"dotted: time to {1000 * rut_level:g} mm")
+    ax.grid(alpha=0.3)
+    asphalt_io.save_figure(fig, path)
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("runs", nargs="+", help="PREFIX.rut.dat files; the first is the reference")
@@ -71,9 +90,12 @@ def main(argv=None):
     p.add_argument("--until", type=float, default=None,
                    help="compare over the loading up to this time only (flow numbers depend on the record's length)")
     p.add_argument("--json", default=None)
+    p.add_argument("--plot", default=None, help="PNG of the rut depths against loading time")
     a = p.parse_args(argv)
     if a.json:
         asphalt_io.output_path(a.json, "--json")
+    if a.plot:
+        asphalt_io.output_path(a.plot, "--plot")
     labels = a.labels.split(",") if a.labels else a.runs
     if len(labels) != len(a.runs):
         raise asphalt_io.InputError(f"--labels has {len(labels)} names for {len(a.runs)} runs")
@@ -93,6 +115,8 @@ def main(argv=None):
             cells.append(fmt(v, 1000) + rel)
         cells += [fmt(r.get("flow_rate")), fmt(r.get("flow_francken")), str(r.get("broken_end", "–"))]
         print("| " + " | ".join(cells) + " |")
+    if a.plot:
+        plot(a.plot, a.runs, labels, rows, a.rut, a.until)
     if a.json:
         with open(a.json, "w") as f:
             json.dump({"rut_level": a.rut, "runs": dict(zip(labels, rows))}, f, indent=1)

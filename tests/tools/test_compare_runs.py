@@ -29,11 +29,12 @@ with tempfile.TemporaryDirectory() as d:
     a, b = os.path.join(d, "a.rut.dat"), os.path.join(d, "b.rut.dat")
     write(a, t, 0.02 * np.sqrt(t / 200.0), 3)
     write(b, t[:2001], 1.1 * 0.02 * np.sqrt(t[:2001] / 200.0), 5)
-    out = os.path.join(d, "c.json")
+    out, png = os.path.join(d, "c.json"), os.path.join(d, "c.png")
     r = subprocess.run([sys.executable, TOOL, a, b, "--labels", "ref,deeper", "--times", "10,100,250",
-                        "--json", out], capture_output=True, text=True)
+                        "--json", out, "--plot", png], capture_output=True, text=True)
     check(f"exit 0 ({r.stderr.strip()[-300:]})", r.returncode == 0)
     res = json.load(open(out))["runs"]
+    check("--plot writes a PNG", open(png, "rb").read(8) == b"\x89PNG\r\n\x1a\n")
     check("time to 20 mm: 200 s", abs(res["ref"]["time_to_rut"] - 200.0) < 1e-6)
     # between rows the tool interpolates linearly (0.1 s rows): within 1e-3 s of 200/1.21
     check("time to 20 mm of the deeper one: 200/1.21 s", abs(res["deeper"]["time_to_rut"] - 200.0 / 1.21) < 1e-3)
