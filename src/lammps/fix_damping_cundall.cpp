@@ -32,8 +32,11 @@ namespace {
 constexpr double UNKNOWN = 2.0;
 inline double power_sign(double f, double v)
 {
+  // through integers: the compiler sets flags instead of branching on the sign, which is
+  // as good as random from atom to atom (a branch here cost a misprediction per atom)
   const double p = f * v;
-  return (double) (p > 0.0) - (double) (p < 0.0);
+  const int s = (int) (p > 0.0) - (int) (p < 0.0);
+  return (double) s;
 }
 
 }    // namespace

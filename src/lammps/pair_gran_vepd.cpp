@@ -172,6 +172,8 @@ void PairGranVepd::build_categories()
 {
   const int ntypes = atom->ntypes;
   dimension = domain->dimension;
+  bondlist.reset();    // it points into the categories
+  bondlist_dirty = true;
   categories.clear();
   category_names.clear();
   type2cat.assign(ntypes + 1, std::vector<int>(ntypes + 1, -1));
@@ -220,6 +222,7 @@ void PairGranVepd::build_categories()
 
 void PairGranVepd::init_style()
 {
+  bondlist_dirty = true;    // made again at the first production step
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Pair gran/vepd requires atom_style sphere (radius, rmass, omega, torque)");
   if (comm->ghost_velocity == 0)
@@ -485,10 +488,22 @@ void PairGranVepd::compute(int eflag, int vflag)
       if (!(seen[i] > 0.0)) seen[i] = (double) atom->tag[i];
   }
   if (eval_counts) counted_step = update->ntimestep;
-  if (dimension == 2)
-    eval<2>(history_update, create);
-  else
-    eval<3>(history_update, create);
+  // the production step walks the flat bond list (eval_fast); the set-up, the step that
+  // makes the bonds and a step that needs the virial walk the neighbour list for every
+  // pair (eval), after which the bond list is made anew
+  const bool fast = history_update && !create && !vflag_either;
+  if (fast) {
+    if (dimension == 2)
+      eval_fast<2>();
+    else
+      eval_fast<3>();
+  } else {
+    if (dimension == 2)
+      eval<2>(history_update, create);
+    else
+      eval<3>(history_update, create);
+    bondlist_dirty = true;
+  }
   if (update->setupflag) check_packing_timestep(create);
   if (create) {
     bonds_created = 1;
@@ -574,24 +589,75 @@ bool PairGranVepd::geometry(const double *hist, int i, int j, const vepd::Contac
   return c->pair_geometry<DIM>(hist, atom->x[i], atom->x[j], atom->radius[i], atom->radius[j], g);
 }
 
+// One pair of the neighbour list, as the core sees it: its contact advanced (update) and
+// its forces added, its history cleared once when the two neither touch nor are bonded.
+template <int DIM>
+inline void PairGranVepd::pair_step(int i, int j, double *hist, int &touch, const vepd::Contact *c,
+                                    bool history_update)
+{
+  double **x = atom->x, **f = atom->f, **torque = atom->torque;
+  const double *radius = atom->radius;
+  vepd::ContactGeometry g;
+  if (!c->pair_geometry<DIM>(hist, x[i], x[j], radius[i], radius[j], g)) {
+    // apart and not bonded: nothing acts, the history (a broken bond's too: its memory of
+    // the bonding distance ends when the disks separate) is dropped -- once: most pairs of
+    // the list are such (the skin), and stay so
+    if (touch) {
+      touch = 0;
+      for (int k = 0; k < size_history; k++) hist[k] = 0.0;
+    }
+    return;
+  }
+  touch = 1;
+  constexpr auto PAIR = vepd::Contact::PAIR;
+  vepd::ContactResult res;
+  c->compute_kind<DIM, PAIR>(hist, g, c->constants_of<DIM, PAIR>(g.Ri, g.Rj), {atom->v[i], atom->omega[i]},
+                             {atom->v[j], atom->omega[j]}, update->dt, history_update, res, &stats);
+  if (res.bond_ran) {
+    // a bond broken in compression at a gap pushes until r >= r0 (vepd::Contact::
+    // begin_friction): keep r0 within the neighbour list's reach (never binds for a
+    // realistic set; the cap would cut that force)
+    if (res.bond.just_broken) c->cap_reach(hist, g, eval_max_gap);
+    account_bond(i, j, *c, hist, g, res.bond);
+  }
+  const bool jforce = eval_newton || j < eval_nlocal;
+  for (int k = 0; k < DIM; k++) f[i][k] += res.f[k];
+  if (jforce)
+    for (int k = 0; k < DIM; k++) f[j][k] -= res.f[k];
+  for (int k = (DIM == 2 ? 2 : 0); k < 3; k++) {
+    torque[i][k] += res.ti[k];
+    if (jforce) torque[j][k] += res.tj[k];
+  }
+  if (evflag)
+    ev_tally_xyz(i, j, eval_nlocal, eval_newton, 0.0, 0.0, res.f[0], res.f[1], res.f[2], x[i][0] - x[j][0],
+                 x[i][1] - x[j][1], DIM == 3 ? x[i][2] - x[j][2] : 0.0);
+}
+
+void PairGranVepd::begin_eval()
+{
+  reset_tallies();
+  eval_newton = force->newton_pair;
+  eval_nlocal = atom->nlocal;
+  eval_max_gap = 0.9 * neighbor->skin;
+}
+
+void PairGranVepd::end_eval()
+{
+  if (eval_newton) asphalt_dem::reverse_comm_pair(comm, this);
+  double *nbroken = atom->dvector[index_broken];
+  for (int i = 0; i < atom->nlocal; i++) nbroken[i] += tally[i][A_BROKEN];
+}
+
+// Every pair of the neighbour list (the set-up, the step that makes the bonds, a step
+// with the virial).
 template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
 {
-  double **x = atom->x, **v = atom->v, **f = atom->f;
-  double **omega = atom->omega, **torque = atom->torque;
+  double **x = atom->x;
   const double *radius = atom->radius;
   const int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  const double dt = update->dt;
   int **const firsttouch = fix_history->firstflag;
   double **const firsthistory = fix_history->firstvalue;
-  reset_tallies();
-  eval_newton = newton_pair;
-  eval_nlocal = nlocal;
-  eval_max_gap = 0.9 * neighbor->skin;
-
-  vepd::ContactGeometry g;
-  vepd::ContactResult res;
+  begin_eval();
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     int *const touch = firsttouch[i];
@@ -606,46 +672,127 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
       if (create)
         c->try_bond(hist, sqrt(vepd::Contact::distance_sq<DIM>(x[i], x[j])), radius[i], radius[j],
                     gap_fraction);
-      // the geometry routine of every caller (geometry())
-      if (!c->pair_geometry<DIM>(hist, x[i], x[j], radius[i], radius[j], g)) {
-        // apart and not bonded: nothing acts, the history (a broken bond's too: its
-        // memory of the bonding distance ends when the disks separate) is dropped --
-        // once: most pairs of the list are such (the skin), and stay so
-        if (touch[jj]) {
-          touch[jj] = 0;
-          for (int k = 0; k < size_history; k++) hist[k] = 0.0;
-        }
-        continue;
-      }
-      touch[jj] = 1;
-      constexpr auto PAIR = vepd::Contact::PAIR;
-      c->compute_kind<DIM, PAIR>(hist, g, c->constants_of<DIM, PAIR>(g.Ri, g.Rj), {v[i], omega[i]},
-                                 {v[j], omega[j]}, dt, history_update, res, &stats);
-      if (res.bond_ran) {
-        // a bond broken in compression at a gap pushes until r >= r0 (vepd::Contact::
-        // begin_friction): keep r0 within the neighbour list's reach (never binds for a
-        // realistic set; the cap would cut that force)
-        if (res.bond.just_broken) c->cap_reach(hist, g, eval_max_gap);
-        account_bond(i, j, *c, hist, g, res.bond);
-      }
-
-      const bool jforce = newton_pair || j < nlocal;
-      for (int k = 0; k < DIM; k++) f[i][k] += res.f[k];
-      if (jforce)
-        for (int k = 0; k < DIM; k++) f[j][k] -= res.f[k];
-      for (int k = (DIM == 2 ? 2 : 0); k < 3; k++) {
-        torque[i][k] += res.ti[k];
-        if (jforce) torque[j][k] += res.tj[k];
-      }
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, res.f[0], res.f[1], res.f[2], x[i][0] - x[j][0],
-                     x[i][1] - x[j][1], DIM == 3 ? x[i][2] - x[j][2] : 0.0);
+      pair_step<DIM>(i, j, hist, touch[jj], c, history_update);
     }
   }
+  end_eval();
+}
 
-  if (newton_pair) asphalt_dem::reverse_comm_pair(comm, this);
-  double *nbroken = atom->dvector[index_broken];
-  for (int i = 0; i < nlocal; i++) nbroken[i] += tally[i][A_BROKEN];
+// The intact bonds of the neighbour list into the flat list, each marked in its touch
+// flag (2: fix neigh/history keeps any non-zero flag's history, and sets 0 or 1 at the
+// next reneighbouring, when the list is made again).
+template <int DIM> void PairGranVepd::build_bond_list()
+{
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  bondlist.clear();
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *const touch = fix_history->firstflag[i];
+    double *const allhistory = fix_history->firstvalue[i];
+    const int *const jlist = list->firstneigh[i];
+    const int *const cat_row = type2cat[type[i]].data();
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      double *const hist = &allhistory[size_history * jj];
+      const vepd::Contact &c = categories[cat_row[type[j]]];
+      if (!c.intact(hist)) continue;
+      bondlist.add(c, i, j, hist, radius[i], radius[j], jj);
+      touch[jj] = 2;
+    }
+  }
+  bondlist_ncalls = neighbor->ncalls;
+  bondlist_dirty = false;
+}
+
+// The production step: the intact bonds from the flat list (vepd::BondList), then the
+// other pairs of the neighbour list.  The same physics and the same per-pair arithmetic as
+// eval(); only the order in which the pairs' forces are summed differs.
+template <int DIM> void PairGranVepd::eval_fast()
+{
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  const int *type = atom->type;
+  int **const firsttouch = fix_history->firstflag;
+  double **const firsthistory = fix_history->firstvalue;
+  begin_eval();
+  if (bondlist_dirty || neighbor->ncalls != bondlist_ncalls) build_bond_list<DIM>();
+
+  const vepd::AtomArrays arrays{atom->x, atom->v, atom->omega, atom->f, atom->torque,
+                                eval_newton ? atom->nlocal + atom->nghost : eval_nlocal};
+  bondlist.compute<DIM>(arrays, update->dt, eval_max_gap, eval_counts, &stats, notes);
+  for (const auto &nt : notes) {
+    const vepd::BondEntry &b = bondlist.entry(nt);
+    if (nt.what == vepd::BondList::BROKE) {
+      tally[b.i][A_BROKEN] += 1.0;
+      if (eval_newton || b.j < eval_nlocal) tally[b.j][A_BROKEN] += 1.0;
+    } else {
+      vepd::ContactGeometry g;
+      const vepd::Contact *c = nullptr;
+      geometry<DIM>(b.hist, b.i, b.j, c, g);
+      bond_gap_error(b.i, b.j, *c, b.hist, g);
+    }
+  }
+  if (eval_counts) count_bond_list();
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *const touch = firsttouch[i];
+    double *const allhistory = firsthistory[i];
+    const int *const jlist = list->firstneigh[i];
+    const int *const cat_row = type2cat[type[i]].data();
+    const double *const xi = x[i];
+    const double ri = radius[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (touch[jj] == 2) continue;    // a bond of the flat list
+      const int j = jlist[jj] & NEIGHMASK;
+      // an untouched pair has an empty history (its memory was dropped when the two last
+      // separated): it acts only when the two overlap
+      if (!touch[jj]) {
+        const double radsum = ri + radius[j];
+        if (vepd::Contact::distance_sq<DIM>(xi, x[j]) >= radsum * radsum) continue;
+      }
+      pair_step<DIM>(i, j, &allhistory[size_history * jj], touch[jj], &categories[cat_row[type[j]]], true);
+    }
+  }
+  // a bond that broke in this step: from the next step on an ordinary contact of the walk
+  // above (the flat list skips it until it is made again)
+  for (const auto &nt : notes)
+    if (nt.what == vepd::BondList::BROKE) {
+      const vepd::BondEntry &b = bondlist.entry(nt);
+      firsttouch[b.i][b.slot] = 1;
+    }
+  end_eval();
+}
+
+// The counts and per-atom tallies of the flat list's intact bonds, on the steps that read
+// them (as account_bond for the others).
+void PairGranVepd::count_bond_list()
+{
+  const tagint *tag = atom->tag;
+  for (int g = 0; g < bondlist.groups(); g++) {
+    const vepd::Contact &c = bondlist.contact(g);
+    const int id = c.id();
+    for (const auto &b : bondlist.entries(g)) {
+      if (!c.intact(b.hist)) continue;
+      const bool jtally = eval_newton || b.j < eval_nlocal;
+      if (peratom_on) {
+        tally[b.i][A_INTACT] += 1.0;
+        tally[b.i][A_DVE] = MAX(tally[b.i][A_DVE], b.d_ve);
+        tally[b.i][A_DEP] = MAX(tally[b.i][A_DEP], b.d_ep);
+        if (jtally) {
+          tally[b.j][A_INTACT] += 1.0;
+          tally[b.j][A_DVE] = MAX(tally[b.j][A_DVE], b.d_ve);
+          tally[b.j][A_DEP] = MAX(tally[b.j][A_DEP], b.d_ep);
+        }
+      }
+      if (jtally || tag[b.i] < tag[b.j]) {
+        intact_now[id] += 1.0;
+        if (b.d_ve > 0.0) dve_now[id] += 1.0;
+        if (b.d_ep > 0.0) dep_now[id] += 1.0;
+      }
+    }
+  }
 }
 
 // At the set-up of every run: the two-sided stability bounds of the packing as it

@@ -9,6 +9,7 @@
 #include "lmp_compat.h"
 #include "pair.h"
 
+#include "vepd/bond_list.h"
 #include "vepd/contact.h"
 #include "vepd/param_file.h"
 
@@ -146,6 +147,17 @@ class PairGranVepd : public Pair {
   void reduce_locked_forces(double largest, tagint i, tagint j, double sum, double count);
   void check_softening();
   template <int DIM> void eval(bool history_update, bool create);
+  template <int DIM> void eval_fast();
+  template <int DIM> void pair_step(int i, int j, double *hist, int &touch, const vepd::Contact *c,
+                                    bool history_update);
+  template <int DIM> void build_bond_list();
+  void count_bond_list();
+  void begin_eval();
+  void end_eval();
+  vepd::BondList bondlist;                      // the intact bonds (eval_fast)
+  std::vector<vepd::BondList::Note> notes;      // what its last step reported
+  bigint bondlist_ncalls = -1;                  // the neighbour build it was made after
+  bool bondlist_dirty = true;                   // made again before the next eval_fast
   void reset_tallies();
   int eval_newton = 0, eval_nlocal = 0;    // this evaluation's settings, for account_bond
   double eval_max_gap = 0.0;               // the widest gap an intact bond may open to

@@ -4,6 +4,7 @@ add_library(vepd_core STATIC
   param_file.cpp
   bond_law.cpp
   contact.cpp
+  bond_list.cpp
   stability.cpp)
 target_include_directories(vepd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_features(vepd_core PUBLIC cxx_std_17)

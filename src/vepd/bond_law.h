@@ -73,7 +73,8 @@ struct BondOutput {
 struct PowerB {
   double B = 1.0;
   int kind = 0;    // 0 pow, 1 x, 2 x^2, 3 x^3, 4 sqrt, 5 x sqrt, 6 x^2 sqrt
-  explicit PowerB(double b = 1.0) : B(b) {
+  double c2 = 0.0; // 2 B |B - 1| (the bound of ve_damage_step's first Newton step)
+  explicit PowerB(double b = 1.0) : B(b), c2(2.0 * b * std::fabs(b - 1.0)) {
     const double known[] = {1.0, 2.0, 3.0, 0.5, 1.5, 2.5};
     for (int k = 0; k < 6; ++k)
       if (b == known[k]) kind = k + 1;
@@ -281,7 +282,8 @@ inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn,
   const double Pmax = Pn > Ps ? Pn : Ps;  // (not std::fmax: a libm call at -O2/-O3; both finite here)
   const double Dstar = 1.0 - 1.0 / Pmax;  // X(Dstar) = 0, Dstar > D0
   double slope0;
-  const double inc0 = dtT * pw.with_slope(X0, slope0);
+  const double xb0 = pw.with_slope(X0, slope0);
+  const double inc0 = dtT * xb0;
   double hi = D0 + inc0;
   if (!(hi < Dstar)) hi = Dstar;
   auto g = [&](double D) {
@@ -297,6 +299,26 @@ inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn,
   // solve below.
   {
     double D = D0, dg = 1.0 - dtT * slope0 * dX0, gD = -inc0;  // g(D0), g'(D0)
+    // The first Newton step without evaluating its residual, when a bound proves it
+    // within the tolerance: on a piece where X is linear (no threshold crossed),
+    // |g(D1)| = 1/2 |g''| delta^2 <= 1/2 dtT B|B-1| X'^2 delta^2 max X^(B-2), and with
+    // X >= X0/2 over the step, max X^(B-2) <= 4 X0^(B-2) for any B > 0.  It is the step
+    // the loop below takes first and keeps whenever its computed residual passes.
+    {
+      // (the bound first: while a bond is far past its threshold, early in a load, the
+      // step is large and the bound fails; the other conditions then cost nothing)
+      const double Dn = D - gD / dg;
+      const double delta = Dn - D0;
+      if (pw.c2 * dtT * dX0 * dX0 * delta * delta * xb0 <= 0.25 * ftol * (X0 * X0) && Dn > D0 && Dn <= hi &&
+          X0 + dX0 * delta >= 0.5 * X0) {
+        // a part of X active at D0 still active at Dn (an inactive one stays so: (1-D) P falls)
+        const double y_0 = 1.0 - D0, y_n = 1.0 - Dn;
+        if ((!(y_0 * Pn > 1.0) || y_n * Pn > 1.0) && (!(y_0 * Ps > 1.0) || y_n * Ps > 1.0)) {
+          iters += 1;
+          return Dn;
+        }
+      }
+    }
     for (int k = 0; k < 2; ++k) {
       const double Dn = D - gD / dg;
       if (!(Dn > D0 && Dn <= hi)) break;
@@ -316,8 +338,50 @@ inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn,
   return D;
 }
 
-template <int NS, int NA, bool DMG>
-void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const double* dus, BondOutput& out,
+// FULL = false: the production step (vepd::BondList): only what the forces and the
+// break need (sig_n, sig_s, d_ve, d_ep, broken, the stresses at a break); the stress
+// parts, the work terms and the iteration fields of BondOutput are left unwritten.  The
+// state and those outputs are the same to the bit as with FULL = true.
+// The elastoplastic section of a step whose trial is not strictly inside the yield
+// surface: ep_advance (Eqs. 12-18) from the stored state, the state written back, the
+// counters; returns D_ep after the step.  Out of line: most steps of most bonds do not
+// come here.
+template <int NS>
+double ep_section(const BondLaw& L, double k, double ks, double* st, double dun, const double* dus, EpAcc& acc,
+                  Stats* stats) {
+  double en = st[Layout::EN];
+  double* es = st + Layout::ES;
+  double xi = st[Layout::XI], kapn = st[Layout::KAPN], kaps = st[Layout::KAPS];
+  const double y_old = st[Layout::YEP];
+  double yep = y_old;
+  ep_advance<NS>(L.ep_, k, ks, L.p_.ep_max_depth, en, es, dun, dus, xi, yep, kapn, kaps, acc, 0);
+  st[Layout::EN] = en;
+  if (acc.returns > 0) {
+    if (yep > y_old) yep = y_old;
+    st[Layout::XI] = xi;
+    st[Layout::KAPN] = kapn;
+    st[Layout::KAPS] = kaps;
+    st[Layout::YEP] = yep;
+  }
+  if (stats && (acc.returns > 0 || acc.iters > 0 || acc.substeps > 1 || acc.nonconv)) {  // only after a return
+    stats->plastic_returns += acc.returns;
+    stats->apex_returns += acc.apex;
+    stats->ep_iterations += acc.iters;
+    stats->inner_iterations += acc.inner;
+    stats->substeps += acc.substeps - 1;
+    if (acc.nonconv) stats->nonconverged++;
+  }
+  // D_ep = 1 - exp(-xi) (Eq. 18); without a return xi is unchanged and 1 - y is as good
+  return (acc.returns > 0) ? -std::expm1(-xi) : 1.0 - yep;
+}
+
+#if defined(__GNUC__)
+#define VEPD_ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define VEPD_ALWAYS_INLINE inline
+#endif
+template <int NS, int NA, bool DMG, bool FULL = true>
+VEPD_ALWAYS_INLINE void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const double* dus, BondOutput& out,
                  Stats* stats) {
   if (st[Layout::FLAG] != 1.0) {
     out = BondOutput{};
@@ -326,7 +390,7 @@ void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const d
   }
   // every field is written below (the shear arrays' first NS entries; the others are
   // zeroed here): no full-struct reset in the hot path
-  if constexpr (NS == 1) {
+  if constexpr (NS == 1 && FULL) {
     out.sig_s[1] = out.sig_s[2] = out.ve_s[1] = out.ve_s[2] = out.ep_s[1] = out.ep_s[2] = 0.0;
   }
   out.d_ve = 0.0;
@@ -339,6 +403,7 @@ void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const d
   double Sn = 0.0, Ss[NS];
   for (int j = 0; j < NS; ++j) Ss[j] = 0.0;
   double* arm = st + lay.arms;
+#pragma GCC unroll 4
   for (int i = 0; i < na; ++i, arm += 1 + NS) {
     const double a = L.a_[i], g = L.gE_[i] * inv_L, gs = g * L.ve_inv_;
     arm[0] = a * arm[0] + g * dun;  // s(t+dt) = a s + K tau (1-a) du/dt
@@ -353,7 +418,9 @@ void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const d
     double D0 = st[lay.dve];
     double ss2 = 0.0;
     for (int j = 0; j < NS; ++j) ss2 += Ss[j] * Ss[j];
-    const double Pn = (Sn > 0.0 ? Sn : 0.0) * L.smn_inv_, Ps = std::sqrt(ss2) * L.sms_inv_;
+    // (2D: |S_s| without the square root, the same number where S_s^2 does not underflow)
+    const double Pn = (Sn > 0.0 ? Sn : 0.0) * L.smn_inv_;
+    const double Ps = (NS == 1 ? std::fabs(Ss[0]) : std::sqrt(ss2)) * L.sms_inv_;
     if ((1.0 - D0) * Pn > 1.0 || (1.0 - D0) * Ps > 1.0) {
       int it = 0;
       const double D1 = ve_damage_step(D0, L.dtT_, L.powB_, Pn, Ps, it);
@@ -364,61 +431,56 @@ void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const d
     yv = 1.0 - D0;
     out.d_ve = D0;
   }
-  out.ve_n = (Sn > 0.0) ? yv * Sn : Sn;  // Eq. 9 (compression undamaged)
-  for (int j = 0; j < NS; ++j) out.ve_s[j] = yv * Ss[j];  // Eq. 10 as superseded by Eq. 20
+  const double ve_n = (Sn > 0.0) ? yv * Sn : Sn;  // Eq. 9 (compression undamaged)
+  double ve_s[NS];
+  for (int j = 0; j < NS; ++j) ve_s[j] = yv * Ss[j];  // Eq. 10 as superseded by Eq. 20
 
   // ---- elastoplastic section: implicit return mapping
   const double k = L.p_.E0 * inv_L, ks = k * L.kr_inv_;
-  double en = st[Layout::EN];
   double* es = st + Layout::ES;
-  double xi = st[Layout::XI], kapn = st[Layout::KAPN], kaps = st[Layout::KAPS];
   const double y_old = st[Layout::YEP];
-  double yep = y_old;
+  double en, yep, Dep;
   EpAcc acc;
   {
     // most bonds, most steps: the trial strictly inside the surface (ep_advance's first
-    // test, inline here without the call)
+    // test, inline here without the call); the rest out of line (ep_section)
     double es_tr[NS], q2 = 0.0;
     for (int j = 0; j < NS; ++j) { es_tr[j] = es[j] + dus[j]; q2 += es_tr[j] * es_tr[j]; }
-    const double en_tr = en + dun;
-    if (yep > 0.0 && ep_strictly_inside(L.ep_, ep_sigma_n(k, en_tr, yep), ks * yep * std::sqrt(q2), yep)) {
+    const double en_tr = st[Layout::EN] + dun;
+    const double q_tr = NS == 1 ? std::fabs(es_tr[0]) : std::sqrt(q2);
+    if (y_old > 0.0 && ep_strictly_inside(L.ep_, ep_sigma_n(k, en_tr, y_old), ks * y_old * q_tr, y_old)) {
       en = en_tr;
       for (int j = 0; j < NS; ++j) es[j] = es_tr[j];
+      st[Layout::EN] = en;
+      yep = y_old;
+      Dep = 1.0 - yep;  // D_ep = 1 - exp(-xi) (Eq. 18): xi is unchanged, and 1 - y is as good
     } else {
-      ep_advance<NS>(L.ep_, k, ks, L.p_.ep_max_depth, en, es, dun, dus, xi, yep, kapn, kaps, acc, 0);
+      Dep = ep_section<NS>(L, k, ks, st, dun, dus, acc, stats);
+      en = st[Layout::EN];
+      yep = st[Layout::YEP];
     }
   }
-  st[Layout::EN] = en;
-  if (acc.returns > 0) {
-    if (yep > y_old) yep = y_old;
-    st[Layout::XI] = xi;
-    st[Layout::KAPN] = kapn;
-    st[Layout::KAPS] = kaps;
-    st[Layout::YEP] = yep;
-  }
-  // D_ep = 1 - exp(-xi) (Eq. 18); without a return xi is unchanged and 1 - y is as good
-  const double Dep = (acc.returns > 0) ? -std::expm1(-xi) : 1.0 - yep;
-  out.ep_n = (en > 0.0) ? k * yep * en : k * en;  // Eq. 12
-  double es2 = 0.0;
-  for (int j = 0; j < NS; ++j) { out.ep_s[j] = ks * yep * es[j]; es2 += es[j] * es[j]; }  // Eq. 13
+  const double ep_n = (en > 0.0) ? k * yep * en : k * en;  // Eq. 12
+  double ep_s[NS];
+  for (int j = 0; j < NS; ++j) ep_s[j] = ks * yep * es[j];  // Eq. 13
   out.d_ep = Dep;
-  out.w_plastic = acc.w_plastic;
-  out.w_damage = (acc.returns > 0) ? 0.5 * (k * (en > 0.0 ? en * en : 0.0) + ks * es2) * (y_old - yep) : 0.0;
-  out.ep_iterations = acc.iters;
-  out.ep_substeps = acc.substeps;
-  out.plastic = acc.returns > 0;
-  out.apex = acc.apex > 0;
-  out.nonconverged = acc.nonconv;
-  if (stats) {
-    stats->updates++;
-  }
-  if (stats && (acc.returns > 0 || acc.iters > 0 || acc.substeps > 1 || acc.nonconv)) {  // only after a return
-    stats->plastic_returns += acc.returns;
-    stats->apex_returns += acc.apex;
-    stats->ep_iterations += acc.iters;
-    stats->inner_iterations += acc.inner;
-    stats->substeps += acc.substeps - 1;
-    if (acc.nonconv) stats->nonconverged++;
+  if constexpr (FULL) {
+    double es2 = 0.0;
+    for (int j = 0; j < NS; ++j) {
+      out.ve_s[j] = ve_s[j];
+      out.ep_s[j] = ep_s[j];
+      es2 += es[j] * es[j];
+    }
+    out.ve_n = ve_n;
+    out.ep_n = ep_n;
+    out.w_plastic = acc.w_plastic;
+    out.w_damage = (acc.returns > 0) ? 0.5 * (k * (en > 0.0 ? en * en : 0.0) + ks * es2) * (y_old - yep) : 0.0;
+    out.ep_iterations = acc.iters;
+    out.ep_substeps = acc.substeps;
+    out.plastic = acc.returns > 0;
+    out.apex = acc.apex > 0;
+    out.nonconverged = acc.nonconv;
+    if (stats) stats->updates++;  // (FULL = false: the caller counts its updates)
   }
 
   // ---- breakage (choice: D >= 1 - eps or u_n > break distance)
@@ -427,9 +489,9 @@ void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const d
     st[Layout::FLAG] = 2.0;
     const double dep = out.d_ep;
     // the step's stresses (Eqs. 7, 19, 20), which the linear law takes over
-    const double sn_break = out.ve_n + out.ep_n;
+    const double sn_break = ve_n + ep_n;
     double ss_break[NS];
-    for (int j = 0; j < NS; ++j) ss_break[j] = out.ve_s[j] + out.ep_s[j];
+    for (int j = 0; j < NS; ++j) ss_break[j] = ve_s[j] + ep_s[j];
     out = BondOutput{};
     out.sig_n_at_break = sn_break;
     for (int j = 0; j < NS; ++j) out.sig_s_at_break[j] = ss_break[j];
@@ -444,9 +506,29 @@ void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const d
     if (stats) stats->breaks++;
     return;
   }
-  out.sig_n = out.ve_n + out.ep_n;  // Eq. 7 / 19
-  for (int j = 0; j < NS; ++j) out.sig_s[j] = out.ve_s[j] + out.ep_s[j];  // Eq. 20
+  out.sig_n = ve_n + ep_n;  // Eq. 7 / 19
+  for (int j = 0; j < NS; ++j) out.sig_s[j] = ve_s[j] + ep_s[j];  // Eq. 20
 }
 
 }  // namespace detail
+
+// How vepd::Contact calls the bond law in a step: through the instantiation BondLaw
+// selected for its parameters (AnyKernel, every caller), or a given one inlined into the
+// caller's loop (FixedKernel: vepd::BondList, one loop per arm count and damage switch).
+struct AnyKernel {
+  template <int NS>
+  static void run(const BondLaw& L, double* st, double inv_L, double dun, const double* dus, BondOutput& out,
+                  Stats* stats) {
+    L.update(st, inv_L, dun, dus, out, stats);
+  }
+};
+template <int NA, bool DMG>
+struct FixedKernel {
+  template <int NS>
+  static void run(const BondLaw& L, double* st, double inv_L, double dun, const double* dus, BondOutput& out,
+                  Stats* stats) {
+    detail::bond_kernel<NS, NA, DMG, false>(L, st, inv_L, dun, dus, out, stats);
+  }
+};
+
 }  // namespace vepd

@@ -207,7 +207,8 @@ class Contact {
       compute_kind<DIM, PAIR>(hist, g, c, si, sj, dt, update, res, stats);
   }
   // the kind at compile time (the hot loops: one well-predicted branch above)
-  template <int DIM, Kind K>
+  // (KERNEL: how the bond law is called, AnyKernel or an inlined FixedKernel, bond_law.h)
+  template <int DIM, Kind K, class KERNEL = AnyKernel>
   void compute_kind(double* hist, const ContactGeometry& g, const ContactConstants& c, const ContactSide& si,
                     const ContactSide& sj, double dt, bool update, ContactResult& res, Stats* stats) const;
   // the same with the constants of this geometry
@@ -266,7 +267,7 @@ inline void Contact::slip(const ContactGeometry& g, const ContactSide& si, const
   }
 }
 
-template <int DIM, Contact::Kind K>
+template <int DIM, Contact::Kind K, class KERNEL>
 inline void Contact::compute_kind(double* hist, const ContactGeometry& g, const ContactConstants& c,
                                   const ContactSide& si, const ContactSide& sj, double dt, bool update,
                                   ContactResult& res, Stats* stats) const {
@@ -280,14 +281,14 @@ inline void Contact::compute_kind(double* hist, const ContactGeometry& g, const 
   res.bonded = false;
   res.bond_ran = false;
   bool linear = true;
-  if (K == PAIR) hist[CAT] = id_ + 1;
+  if (K == PAIR && !g.intact) hist[CAT] = id_ + 1;  // (an intact bond's was set when it was made)
   if (K == PAIR && g.intact) {
     double* st = hist + BOND;
     BondOutput& bo = res.bond;
     if (DIM == 3 && update) bond_->rotate_shear(st, n);
     if (update) {
       const double dun = (g.r - st[Layout::RREF]) - BondLaw::u_n(st);
-      bond_->update(st, c.invL, dun, dus, bo, stats);
+      KERNEL::template run<NS>(*bond_, st, c.invL, dun, dus, bo, stats);
     } else {
       bond_->evaluate(st, c.invL, bo);
     }
