@@ -648,33 +648,36 @@ void PairGranVepd::end_eval()
   for (int i = 0; i < atom->nlocal; i++) nbroken[i] += tally[i][A_BROKEN];
 }
 
+// f(i, j, jj, touch flag, history, category) for every pair of the neighbour list.
+template <class F> inline void PairGranVepd::for_each_pair(F &&f)
+{
+  const int *type = atom->type;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *const touch = fix_history->firstflag[i];
+    double *const allhistory = fix_history->firstvalue[i];
+    const int *const jlist = list->firstneigh[i];
+    const int *const cat_row = type2cat[type[i]].data();
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      f(i, j, jj, touch[jj], &allhistory[size_history * jj], categories[cat_row[type[j]]]);
+    }
+  }
+}
+
 // Every pair of the neighbour list (the set-up, the step that makes the bonds, a step
 // with the virial).
 template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
 {
   double **x = atom->x;
   const double *radius = atom->radius;
-  const int *type = atom->type;
-  int **const firsttouch = fix_history->firstflag;
-  double **const firsthistory = fix_history->firstvalue;
   begin_eval();
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    int *const touch = firsttouch[i];
-    double *const allhistory = firsthistory[i];
-    const int *const jlist = list->firstneigh[i];
-    const int *const cat_row = type2cat[type[i]].data();
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      double *const hist = &allhistory[size_history * jj];
-      const vepd::Contact *const c = &categories[cat_row[type[j]]];
-      // bonds are made at the first run, stress-free, within the gap tolerance
-      if (create)
-        c->try_bond(hist, sqrt(vepd::Contact::distance_sq<DIM>(x[i], x[j])), radius[i], radius[j],
-                    gap_fraction);
-      pair_step<DIM>(i, j, hist, touch[jj], c, history_update);
-    }
-  }
+  for_each_pair([&](int i, int j, int, int &touch, double *hist, const vepd::Contact &c) {
+    // bonds are made at the first run, stress-free, within the gap tolerance
+    if (create)
+      c.try_bond(hist, sqrt(vepd::Contact::distance_sq<DIM>(x[i], x[j])), radius[i], radius[j], gap_fraction);
+    pair_step<DIM>(i, j, hist, touch, &c, history_update);
+  });
   end_eval();
 }
 
@@ -684,23 +687,12 @@ template <int DIM> void PairGranVepd::eval(bool history_update, bool create)
 template <int DIM> void PairGranVepd::build_bond_list()
 {
   const double *radius = atom->radius;
-  const int *type = atom->type;
   bondlist.clear();
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    int *const touch = fix_history->firstflag[i];
-    double *const allhistory = fix_history->firstvalue[i];
-    const int *const jlist = list->firstneigh[i];
-    const int *const cat_row = type2cat[type[i]].data();
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      double *const hist = &allhistory[size_history * jj];
-      const vepd::Contact &c = categories[cat_row[type[j]]];
-      if (!c.intact(hist)) continue;
-      bondlist.add(c, i, j, hist, radius[i], radius[j], jj);
-      touch[jj] = 2;
-    }
-  }
+  for_each_pair([&](int i, int j, int jj, int &touch, double *hist, const vepd::Contact &c) {
+    if (!c.intact(hist)) return;
+    bondlist.add(c, i, j, hist, radius[i], radius[j], jj);
+    touch = 2;
+  });
   bondlist_ncalls = neighbor->ncalls;
   bondlist_dirty = false;
 }
@@ -712,9 +704,6 @@ template <int DIM> void PairGranVepd::eval_fast()
 {
   double **x = atom->x;
   const double *radius = atom->radius;
-  const int *type = atom->type;
-  int **const firsttouch = fix_history->firstflag;
-  double **const firsthistory = fix_history->firstvalue;
   begin_eval();
   if (bondlist_dirty || neighbor->ncalls != bondlist_ncalls) build_bond_list<DIM>();
 
@@ -735,32 +724,22 @@ template <int DIM> void PairGranVepd::eval_fast()
   }
   if (eval_counts) count_bond_list();
 
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    int *const touch = firsttouch[i];
-    double *const allhistory = firsthistory[i];
-    const int *const jlist = list->firstneigh[i];
-    const int *const cat_row = type2cat[type[i]].data();
-    const double *const xi = x[i];
-    const double ri = radius[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      if (touch[jj] == 2) continue;    // a bond of the flat list
-      const int j = jlist[jj] & NEIGHMASK;
-      // an untouched pair has an empty history (its memory was dropped when the two last
-      // separated): it acts only when the two overlap
-      if (!touch[jj]) {
-        const double radsum = ri + radius[j];
-        if (vepd::Contact::distance_sq<DIM>(xi, x[j]) >= radsum * radsum) continue;
-      }
-      pair_step<DIM>(i, j, &allhistory[size_history * jj], touch[jj], &categories[cat_row[type[j]]], true);
+  for_each_pair([&](int i, int j, int, int &touch, double *hist, const vepd::Contact &c) {
+    if (touch == 2) return;    // a bond of the flat list
+    // an untouched pair has an empty history (its memory was dropped when the two last
+    // separated): it acts only when the two overlap
+    if (!touch) {
+      const double radsum = radius[i] + radius[j];
+      if (vepd::Contact::distance_sq<DIM>(x[i], x[j]) >= radsum * radsum) return;
     }
-  }
+    pair_step<DIM>(i, j, hist, touch, &c, true);
+  });
   // a bond that broke in this step: from the next step on an ordinary contact of the walk
   // above (the flat list skips it until it is made again)
   for (const auto &nt : notes)
     if (nt.what == vepd::BondList::BROKE) {
       const vepd::BondEntry &b = bondlist.entry(nt);
-      firsttouch[b.i][b.slot] = 1;
+      fix_history->firstflag[b.i][b.slot] = 1;
     }
   end_eval();
 }

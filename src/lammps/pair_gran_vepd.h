@@ -151,6 +151,7 @@ class PairGranVepd : public Pair {
   template <int DIM> void pair_step(int i, int j, double *hist, int &touch, const vepd::Contact *c,
                                     bool history_update);
   template <int DIM> void build_bond_list();
+  template <class F> void for_each_pair(F &&f);
   void count_bond_list();
   void begin_eval();
   void end_eval();
