@@ -14,33 +14,21 @@ number of steps."""
 
 import argparse
 import os
-import re
-import statistics
-import subprocess
 import tempfile
+
+import benchlib
 
 
 def run_deck(checkout, scene, sample, steps, dt, extra, valgrind=None):
+    checkout = os.path.abspath(checkout)    # (the deck runs from its own folder)
     deck_dir = os.path.join(checkout, "examples", scene)
     lmp = os.path.join(checkout, "build", "lmp")
     with tempfile.TemporaryDirectory() as d:
-        cmd = [lmp, "-in", f"in.{scene}", "-log", "none", "-nocite", "-var", "sample", os.path.abspath(sample),
-               "-var", "time", repr(steps * dt), "-var", "dt", repr(dt), "-var", "every", str(max(steps, 1000)),
-               "-var", "prefix", os.path.join(d, "out")] + extra
-        if valgrind:
-            out = os.path.join(d, "cg.out")
-            cmd = ["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}"] + cmd
-        res = subprocess.run(cmd, cwd=deck_dir, capture_output=True, text=True)
-        if res.returncode != 0:
-            raise SystemExit(f"{' '.join(cmd)} failed:\n{res.stdout[-2000:]}\n{res.stderr[-2000:]}")
-        if valgrind:
-            with open(out) as f:
-                total = re.search(r"^summary:\s*(\d+)", f.read(), re.M) or None
-            return int(total.group(1))
-        loops = re.findall(r"Loop time of (\S+) on \d+ procs for (\d+) steps", res.stdout)
-        # the longest run of the deck is the loading run
-        t, n = max(((float(a), int(b)) for a, b in loops), key=lambda x: x[1])
-        return t / n
+        cmd = benchlib.scene_cmd(lmp, scene, sample, steps, dt, max(steps, 1000), os.path.join(d, "out")) + extra
+        out = os.path.join(d, "cg.out")
+        stdout = benchlib.run((benchlib.callgrind_prefix(out) if valgrind else []) + cmd, cwd=deck_dir)
+        # callgrind: the instructions; else the cost per step of the loading run (the longest)
+        return benchlib.callgrind_total(out) if valgrind else benchlib.seconds_per_step(stdout)
 
 
 def main():
@@ -60,11 +48,7 @@ def main():
         for key in ("a", "b") if r % 2 == 0 else ("b", "a"):
             times[key].append(run_deck(getattr(a, key), a.scene, a.sample, a.steps, a.dt, a.extra))
             print(f"# run {r + 1} {key}: {times[key][-1] * 1e6:.1f} us/step", flush=True)
-    rows = [("best of %d, us/step" % a.repeat, min), ("median, us/step", statistics.median)]
-    print(f"\n| {a.scene}, {a.steps} steps, dt {a.dt:g} | a | b | b/a |\n|---|---|---|---|")
-    for label, f in rows:
-        ta, tb = f(times["a"]) * 1e6, f(times["b"]) * 1e6
-        print(f"| {label} | {ta:.1f} | {tb:.1f} | {tb / ta:.3f} |")
+    benchlib.print_times(f"{a.scene}, {a.steps} steps, dt {a.dt:g}", ["a", "b"], times, a.repeat)
     if a.callgrind:
         ia = run_deck(a.a, a.scene, a.sample, a.callgrind, a.dt, a.extra, valgrind=True)
         ib = run_deck(a.b, a.scene, a.sample, a.callgrind, a.dt, a.extra, valgrind=True)

@@ -299,31 +299,25 @@ inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn,
   // solve below.
   {
     double D = D0, dg = 1.0 - dtT * slope0 * dX0, gD = -inc0;  // g(D0), g'(D0)
-    // The first Newton step without evaluating its residual, when a bound proves it
-    // within the tolerance: on a piece where X is linear (no threshold crossed),
-    // |g(D1)| = 1/2 |g''| delta^2 <= 1/2 dtT B|B-1| X'^2 delta^2 max X^(B-2), and with
-    // X >= X0/2 over the step, max X^(B-2) <= 4 X0^(B-2) for any B > 0.  It is the step
-    // the loop below takes first and keeps whenever its computed residual passes.
-    {
-      // (the bound first: while a bond is far past its threshold, early in a load, the
-      // step is large and the bound fails; the other conditions then cost nothing)
-      const double Dn = D - gD / dg;
-      const double delta = Dn - D0;
-      if (pw.c2 * dtT * dX0 * dX0 * delta * delta * xb0 <= 0.25 * ftol * (X0 * X0) && Dn > D0 && Dn <= hi &&
-          X0 + dX0 * delta >= 0.5 * X0) {
-        // a part of X active at D0 still active at Dn (an inactive one stays so: (1-D) P falls)
-        const double y_0 = 1.0 - D0, y_n = 1.0 - Dn;
-        if ((!(y_0 * Pn > 1.0) || y_n * Pn > 1.0) && (!(y_0 * Ps > 1.0) || y_n * Ps > 1.0)) {
-          iters += 1;
-          return Dn;
-        }
-      }
-    }
+    // A Newton step is kept without evaluating its residual when a bound proves it within
+    // the tolerance: on a piece where X is linear (no threshold crossed between D0 and
+    // Dn), |g(Dn)| = 1/2 |g''| step^2 <= 1/2 dtT B|B-1| X'^2 step^2 max X^(B-2), and with
+    // X >= X0/2 over [D0, Dn], max X^(B-2) <= 4 X0^(B-2) for any B > 0.  Such a step is
+    // the one the residual test would keep too, whenever its computed residual passes.
+    // (The bound first: early in a load, far past the threshold, the steps are large
+    // and it fails; the other conditions then cost nothing.)
+    const double bound = pw.c2 * dtT * dX0 * dX0 * xb0, room = 0.25 * ftol * (X0 * X0);
     for (int k = 0; k < 2; ++k) {
       const double Dn = D - gD / dg;
       if (!(Dn > D0 && Dn <= hi)) break;
-      const Eval e = g(Dn);
+      const double step = Dn - D;
       iters += 1;
+      if (bound * step * step <= room && X0 + dX0 * (Dn - D0) >= 0.5 * X0) {
+        // a part of X active at D0 still active at Dn (an inactive one stays so: (1-D) P falls)
+        const double y_0 = 1.0 - D0, y_n = 1.0 - Dn;
+        if ((!(y_0 * Pn > 1.0) || y_n * Pn > 1.0) && (!(y_0 * Ps > 1.0) || y_n * Ps > 1.0)) return Dn;
+      }
+      const Eval e = g(Dn);
       if (std::fabs(e.f) <= ftol) return Dn;  // Dn <= hi < 1
       D = Dn, gD = e.f, dg = e.df;
     }

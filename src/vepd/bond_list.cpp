@@ -1,6 +1,8 @@
 // vepd/bond_list.cpp -- see bond_list.h.
 #include "vepd/bond_list.h"
 
+#include <cmath>
+
 namespace vepd {
 
 void BondList::clear() {
@@ -60,7 +62,26 @@ void BondList::loop(const Group& grp, std::vector<BondEntry>& e, int group, cons
   constexpr auto PAIR = Contact::PAIR;
   const Contact& c = *grp.c;
   const int n = (int) e.size();
+  // First every bond's distance and normal, in a short loop of its own: the square root
+  // and the division of one bond then overlap with those of the next (inside the long
+  // loop below they stood in its critical path).  The same arithmetic as pair_geometry.
+  std::vector<double>& geo = grp.geo;
+  geo.resize(4 * (std::size_t) n);
+  for (int k = 0; k < n; ++k) {
+    const double *xi = a.x[e[k].i], *xj = a.x[e[k].j];
+    const double delx = xi[0] - xj[0], dely = xi[1] - xj[1];
+    const double delz = (DIM == 3) ? xi[2] - xj[2] : 0.0;
+    const double r = std::sqrt(delx * delx + dely * dely + delz * delz);
+    const double rinv = 1.0 / r;
+    double* const gk = &geo[4 * (std::size_t) k];
+    gk[0] = r;
+    gk[1] = delx * rinv;
+    gk[2] = dely * rinv;
+    gk[3] = delz * rinv;
+  }
   ContactResult res;  // (out of the loop: its zero-initialisation is not free)
+  ContactGeometry g;
+  g.intact = true;
   std::uint64_t updates = 0;
   for (int k = 0; k < n; ++k) {
     BondEntry& b = e[k];
@@ -68,8 +89,15 @@ void BondList::loop(const Group& grp, std::vector<BondEntry>& e, int group, cons
     // broken since the list was made: an ordinary contact now, the caller's
     if (hist[Contact::BOND + Layout::FLAG] != 1.0) continue;
     ++updates;
-    ContactGeometry g;
-    c.pair_geometry<DIM>(hist, a.x[b.i], a.x[b.j], b.Ri, b.Rj, g);  // intact: always acts
+    // an intact bond always acts (pair_geometry)
+    const double* const gk = &geo[4 * (std::size_t) k];
+    g.r = gk[0];
+    g.n[0] = gk[1];
+    g.n[1] = gk[2];
+    g.n[2] = gk[3];
+    g.overlap = (b.Ri + b.Rj) - g.r;
+    g.Ri = b.Ri;
+    g.Rj = b.Rj;
     c.compute_kind<DIM, PAIR, FixedKernel<NA, DMG>>(hist, g, b.cc, {a.v[b.i], a.omega[b.i]},
                                                      {a.v[b.j], a.omega[b.j]}, dt, true, res, stats);
     if (res.bond.just_broken) {

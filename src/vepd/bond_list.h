@@ -81,6 +81,7 @@ class BondList {
     std::vector<BondEntry> e;
     Loop<2> loop2 = nullptr;
     Loop<3> loop3 = nullptr;
+    mutable std::vector<double> geo;  // the step's r and n per entry (scratch)
   };
   template <int DIM, int NA, bool DMG>
   static void loop(const Group& grp, std::vector<BondEntry>& e, int group, const AtomArrays& a, double dt,
