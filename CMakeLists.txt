@@ -28,9 +28,7 @@ add_subdirectory(src/rig)
 if(ASPHALT_DEM_CORE_TESTS)
   add_subdirectory(tests/unit)
   add_subdirectory(tests/tools)
-  if(benchmark_FOUND)
-    add_subdirectory(bench)
-  endif()
+  add_subdirectory(bench)
 endif()
 
 # The LAMMPS adapters: styles, our lmp, the plugin, and the deck tests.

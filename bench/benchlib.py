@@ -60,11 +60,14 @@ def callgrind_total(out):
     return int(total.group(1))
 
 
-def print_times(title, keys, times, repeat):
-    """The markdown table's head and its best/median rows, in us/step: one column per key
-    and the ratio of the last to the first."""
+def print_times(title, keys, times, repeat, names=None):
+    """The markdown table's head and its best/median rows, in us/step: one column per key,
+    then the ratio of each other key to the first (names: the keys' column titles)."""
+    names = names or {}
+    name = [names.get(k, k) for k in keys]
     rows = [("best of %d, us/step" % repeat, min), ("median, us/step", statistics.median)]
-    print(f"\n| {title} | {' | '.join(keys)} | {keys[-1]}/{keys[0]} |\n|---{'|---' * (len(keys) + 1)}|")
+    ratios = [f"{n}/{name[0]}" for n in name[1:]]
+    print(f"\n| {title} | {' | '.join(name)} | {' | '.join(ratios)} |\n|---{'|---' * (len(keys) + len(ratios))}|")
     for label, f in rows:
         t = [f(times[k]) * 1e6 for k in keys]
-        print(f"| {label} | {' | '.join(f'{x:.1f}' for x in t)} | {t[-1] / t[0]:.3f} |")
+        print(f"| {label} | {' | '.join(f'{x:.1f}' for x in t)} | {' | '.join(f'{x / t[0]:.3f}' for x in t[1:])} |")

@@ -7,8 +7,13 @@ to back and alternating, so that the shared machine's drift hits both alike.  Pr
 markdown table: the best and median 'Loop time' per step of each and the ratio ours/stock.
 Not a test.
 
+--window RESTART (repeatable) adds our deck continued from a restart file of a run at the
+defaults, the masses set back to --mscale and the time step to --dt (the deck's -var
+resume yes -var remass yes): the step later in the test, with damage and plastic returns.
+--floor adds bench/floor_vepd, the same bond physics on the same packing without LAMMPS.
+
   bench/stock_deck.py --sample FILE [--lmp build/lmp] [--steps 4000] [--repeat 3]
-      [--mscale 1] [--dt 4e-6] [--workdir DIR] [--callgrind STEPS]
+      [--mscale 1] [--dt 4e-6] [--workdir DIR] [--callgrind STEPS] [--window RESTART ...] [--floor]
 
 The stock deck's Hooke springs cannot start from the packing's overlaps, so its stage
 settle first relaxes them (about 4000 steps) and writes the settled state to --workdir
@@ -25,7 +30,10 @@ same first N steps that the wall-time runs begin with; N and 2N steps would meas
 N+1..2N instead, at twice the callgrind time."""
 
 import argparse
+import glob
 import os
+import re
+import shutil
 import tempfile
 
 import benchlib
@@ -53,9 +61,48 @@ def settle(a):
     return settled, report
 
 
+def restart_time(a, restart):
+    """The simulated time of a restart file of our deck (its loading time)."""
+    script = os.path.join(a.workdir, "restart_time.in")
+    with open(script, "w") as f:
+        f.write(f"read_restart {restart}\nprint \"restart time $(time:%.17g)\"\n")
+    out = benchlib.run([a.lmp, "-in", script, "-log", "none", "-nocite"], cwd=a.workdir)
+    return float(re.search(r"^restart time (\S+)", out, re.M).group(1))
+
+
+def run_window(a, restart, steps):
+    """Our deck continued for `steps` steps from a restart file made at the defaults, the
+    masses set back to the real ones and the time step --dt (-var resume yes -var remass yes):
+    seconds per step and the log."""
+    step = int(restart.rsplit(".", 1)[1])
+    prefix = os.path.join(a.workdir, f"window.{step}")
+    for old in glob.glob(prefix + ".*"):
+        os.remove(old)
+    shutil.copy(restart, f"{prefix}.restart.{step}")
+    t = restart_time(a, restart) + steps * a.dt
+    cmd = [a.lmp, "-in", "in.confined", "-log", "none", "-nocite", "-screen", "none", "-var", "sample",
+           os.path.abspath(a.sample), "-var", "prefix", prefix, "-var", "resume", "yes", "-var", "remass", "yes",
+           "-var", "mscale", repr(a.mscale), "-var", "dt", repr(a.dt), "-var", "time", repr(t),
+           "-var", "every", str(steps)]
+    benchlib.run(cmd, cwd=os.path.join(ROOT, "examples", "confined"))
+    text = open(prefix + ".log").read()
+    return benchlib.seconds_per_step(text), text
+
+
+def run_floor(a, steps):
+    """The floor (bench/floor_vepd): seconds per step, best of one run."""
+    out = benchlib.run([a.floor, a.sample, os.path.join(ROOT, "potentials", "AC10.vepd"), "--steps", str(steps),
+                        "--dt", repr(a.dt), "--mscale", repr(a.mscale), "--repeat", "1"])
+    return float(re.search(r"best of 1 (\S+) us/step", out).group(1)) * 1e-6, out
+
+
 def run_deck(a, deck, settled, steps, valgrind=False):
     """One run of a deck: seconds per step of its timed run and its log, or with valgrind the
-    instruction total."""
+    instruction total.  deck: stock, ours, floor, or a restart file of ours (a window)."""
+    if deck == "floor":
+        return run_floor(a, steps)
+    if deck not in ("stock", "ours"):
+        return run_window(a, deck, steps)
     tag = f"{deck}.{steps}" + (".cg" if valgrind else "")
     out = os.path.join(a.workdir, f"cg.{tag}.out")
     pre = benchlib.callgrind_prefix(out) if valgrind else []
@@ -87,8 +134,14 @@ def main():
     p.add_argument("--dt", type=float, default=4e-6)
     p.add_argument("--workdir", help="folder for the settled state (kept) and the runs' outputs")
     p.add_argument("--callgrind", type=int, default=0, help="steps of a callgrind run of each (0: none)")
+    p.add_argument("--window", action="append", default=[], metavar="RESTART",
+                   help="also time our deck continued from this restart file of a run at the defaults "
+                        "(PREFIX.restart.STEP), at --mscale and --dt (repeatable)")
+    p.add_argument("--floor", nargs="?", const=os.path.join(ROOT, "build", "bench", "floor_vepd"), default=None,
+                   help="also time the floor, bench/floor_vepd (default: build/bench/floor_vepd)")
     a = p.parse_args()
     a.lmp = os.path.abspath(a.lmp)
+    a.window = [os.path.abspath(w) for w in a.window]
     tmp = None
     if a.workdir:
         os.makedirs(a.workdir, exist_ok=True)
@@ -99,7 +152,7 @@ def main():
     settled, report = settle(a)
     for line in report:
         print(f"# stock {line}")
-    keys = ["stock", "ours"]
+    keys = ["stock", "ours"] + a.window + (["floor"] if a.floor else [])
     times, logs = {k: [] for k in keys}, {}
     for r in range(a.repeat):
         for key in keys if r % 2 == 0 else keys[::-1]:
@@ -109,17 +162,22 @@ def main():
     # what each deck's step has to do: neighbour pairs (half list) and rebuilds of the timed
     # run; the stock deck's contacts, our deck's bonds (their last report lines)
     for key in keys if a.repeat else []:
+        if key == "floor":    # (its own report line)
+            print(f"# floor: {logs[key].strip()}")
+            continue
         neighs, builds = benchlib.run_stats(logs[key])
         last = [l.strip() for l in logs[key].splitlines() if l.startswith(("time: after", "wheel-tracking run done"))]
         print(f"# {key}: Ave neighs/atom {neighs}, Neighbor list builds {builds}; {last[-1] if last else ''}")
     if a.repeat:
+        names = {"ours": "ours, first steps"}
+        names.update({w: f"ours, from {restart_time(a, w):.1f} s" for w in a.window})
         benchlib.print_times(f"confined, {os.path.basename(a.sample)}, {a.steps} steps, dt {a.dt:g}, "
-                             f"mscale {a.mscale:g}", keys, times, a.repeat)
+                             f"mscale {a.mscale:g}", keys, times, a.repeat, names)
     if a.callgrind:
         n = a.callgrind
-        total = {k: run_deck(a, k, settled, n, valgrind=True) for k in keys}
-        setup = {k: run_deck(a, k, settled, 0, valgrind=True) for k in keys}
-        per = {k: (total[k] - setup[k]) / n for k in keys}
+        total = {k: run_deck(a, k, settled, n, valgrind=True) for k in ("stock", "ours")}
+        setup = {k: run_deck(a, k, settled, 0, valgrind=True) for k in ("stock", "ours")}
+        per = {k: (total[k] - setup[k]) / n for k in ("stock", "ours")}
         print(f"\n| callgrind, {n} steps | stock | ours | ours/stock |\n|---|---|---|---|")
         print(f"| instructions, {n} steps + set-up | {total['stock'] / 1e6:.1f} M | {total['ours'] / 1e6:.1f} M "
               f"| {total['ours'] / total['stock']:.3f} |")

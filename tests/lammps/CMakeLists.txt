@@ -314,6 +314,8 @@ scene_var_error(stop_rut_negative stop_rut -1 "ERROR: stop_rut = -1 must be >= 0
 scene_var_error(loading_name loading sinus "ERROR: loading = sinus must be static or cyclic \\(-var loading\\)")
 scene_var_error(pulse_name pulse sine "ERROR: pulse = sine must be haversine or square \\(-var pulse\\)")
 scene_var_error(resume_name resume maybe "ERROR: resume = maybe must be yes or no \\(-var resume\\)")
+scene_var_error(remass_name remass maybe "ERROR: remass = maybe must be yes or no \\(-var remass\\)")
+scene_var_error(remass_fresh remass yes "ERROR: remass = yes is for a resumed run \\(-var resume yes\\)")
 scene_var_error(dtfrac_above_one dtfrac 2 "WARNING: dtfrac = 2 is above 1" -var time 0
                 -var prefix ${CMAKE_CURRENT_BINARY_DIR}/dtfrac_above_one)
 # check_reliability.py's cases: the end-of-run report once and in order with stdout a
