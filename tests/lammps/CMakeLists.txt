@@ -322,7 +322,8 @@ scene_var_error(dtfrac_above_one dtfrac 2 "WARNING: dtfrac = 2 is above 1" -var 
 # file (item 10); the bonds follow renumbered atoms (1); the full-load event at the same
 # loading time at any mass scaling (3); a parameter file out of proportion to the sample
 # (2); a run killed between restart files and resumed (4); paths with spaces (8)
-foreach(case report_order renumber full_load_mscale stiff_params resume_outputs spaces)
+# and a run resumed at another density scaling and time step (issue 18's windows)
+foreach(case report_order renumber full_load_mscale stiff_params resume_outputs spaces remass)
   deck_check(reliability.${case} check_reliability.py ${case} reliability)
 endforeach()
 

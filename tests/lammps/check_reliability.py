@@ -282,7 +282,47 @@ def spaces(args, c):
         shutil.rmtree(os.path.dirname(work), ignore_errors=True)
 
 
-CASES = {"spaces": spaces, "resume_outputs": resume_outputs, "stiff_params": stiff_params, "report_order": report_order, "renumber": renumber, "full_load_mscale": full_load_mscale}
+def remass(args, c):
+    """A run resumed at another density scaling and time step (-var resume yes -var remass
+    yes -var mscale M -var dt DT: the windows of bench/stock_deck.py): the masses become
+    rho x M, the time step DT, and the run ends when the simulated time reaches -var time
+    (not at the step count of the restart file's time step)."""
+    work = tempfile.mkdtemp(prefix="asphalt-rel-remass-")
+    # 343 steps at density scaling 1000 and its default time step, a restart file at 200
+    scene(args, work, "out", "-var", "restart", "200", "-var", "every", "100", "-screen", "none", time="0.02")
+    restarts = sorted(int(f.rsplit(".", 1)[1]) for f in os.listdir(work) if f.startswith("out.restart."))
+    c.true(f"a restart file was written ({restarts})", restarts == [200])
+
+    def lightest_mass(log):  # the pair's time-step report names the lightest disk's mass
+        return float(log.split("seed estimate 0.2 sqrt(m/k) = ")[-1].split("(m = ")[1].split(",")[0])
+    m_before = lightest_mass(open(os.path.join(work, "out.log")).read())
+    rows = asphalt_io.read_table(os.path.join(work, "out.rut.dat"), arrays=False)
+    t_rut = float(rows["t"][list(map(int, rows["step"])).index(200)])
+    # the simulated time of the restart file: 200 steps of the first run's time step
+    first = open(os.path.join(work, "out.log")).read()
+    dt0 = float(first.split("time step: 0.5 x the critical estimate ")[1].split(" s = ")[1].split(" s")[0])
+    dt, steps = 2e-6, 300
+    r = scene(args, work, "out", "-var", "resume", "yes", "-var", "remass", "yes", "-var", "mscale", "1",
+              "-var", "dt", repr(dt), "-var", "every", "100", "-var", "restart", "0", "-screen", "none",
+              time=repr(200 * dt0 + steps * dt), check=False)
+    log = open(os.path.join(work, "out.log")).read()
+    c.true(f"the resumed run completes ({r.returncode})", r.returncode == 0)
+    c.true("the deck says the masses were set", "NOTE: the masses of the restart file set to density scaling 1" in log)
+    c.true("and the new time step", f"time step: {dt:g} s (-var dt" in log)
+    loops = [l for l in log.splitlines() if l.startswith("Loop time")]
+    c.true(f"{steps} steps of the new time step ({loops[-1] if loops else None})",
+           bool(loops) and f"for {steps} steps" in loops[-1])
+    d = asphalt_io.read_table(os.path.join(work, "out.rut.dat"), arrays=False)
+    c.true(f"the loading time went on by {steps} x dt ({t_rut} -> {d['t'][-1]})",
+           abs(float(d["t"][-1]) - (t_rut + steps * dt)) < 1e-9)
+    m_after = lightest_mass(log)
+    c.true(f"the lightest mass went from density scaling 1000 to 1 ({m_before} -> {m_after})",
+           abs(m_after * 1000 / m_before - 1) < 1e-5)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {"remass": remass, "spaces": spaces, "resume_outputs": resume_outputs, "stiff_params": stiff_params, "report_order": report_order, "renumber": renumber, "full_load_mscale": full_load_mscale}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()
