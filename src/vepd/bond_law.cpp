@@ -162,4 +162,20 @@ void BondLaw::evaluate(const double* st, double inv_L, BondOutput& out) const {
   }
 }
 
+namespace detail {
+
+double ve_damage_bracket(double D0, double hi, double dtT, const PowerB& pw, double Pn, double Ps, double glo,
+                         double ftol, int& iters) {
+  auto g = [&](double D) { return ve_damage_residual(D, D0, dtT, pw, Pn, Ps); };
+  const double ghi = g(hi).f;
+  if (ghi <= 0.0) return std::fmin(hi, 1.0);
+  auto S = bracket_solve(g, D0, hi, glo, ghi, ftol, 200);
+  iters += S.iters;
+  double D = S.x;
+  if (D < D0) D = D0;
+  if (D > 1.0) D = 1.0;
+  return D;
+}
+
+}  // namespace detail
 }  // namespace vepd

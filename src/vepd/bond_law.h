@@ -22,6 +22,13 @@
 #include "vepd/ep_return.h"
 #include "vepd/params.h"
 
+// (the kernels' hot parts inlined into the flat bond loop)
+#if defined(__GNUC__)
+#define VEPD_ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define VEPD_ALWAYS_INLINE inline
+#endif
+
 namespace vepd {
 
 // Counters; pass one by pointer to update(), sum them in the adapter.
@@ -267,7 +274,21 @@ void ep_advance(const EpConst& c, double k, double ks, int maxdepth, double& en,
 //   D1 = D0 + dt T X(D1)^B,  X(D) = <(1-D) Pn - 1> + <(1-D) Ps - 1>,
 //   Pn = <S_n>/sigma_max_n, Ps = |S_s|/sigma_max_s.
 // X decreases with D, so the equation has exactly one root in [D0, min(D0 + dt T X(D0)^B, 1 - 1/max P)].
-inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn, double Ps, int& iters) {
+// The residual g(D) = D - D0 - dt T X(D)^B and its slope.
+inline Eval ve_damage_residual(double D, double D0, double dtT, const PowerB& pw, double Pn, double Ps) {
+  const double y = 1.0 - D;
+  double x = 0.0, dX = 0.0, slope = 0.0;
+  if (y * Pn > 1.0) { x += y * Pn - 1.0; dX -= Pn; }
+  if (y * Ps > 1.0) { x += y * Ps - 1.0; dX -= Ps; }
+  const double xb = (x > 0.0) ? pw.with_slope(x, slope) : 0.0;
+  return Eval{D - D0 - dtT * xb, 1.0 - dtT * slope * dX};
+}
+
+// The safeguarded solve on [D0, hi] when Newton from D0 did not settle (out of line: rare).
+double ve_damage_bracket(double D0, double hi, double dtT, const PowerB& pw, double Pn, double Ps, double glo,
+                         double ftol, int& iters);
+
+VEPD_ALWAYS_INLINE double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn, double Ps, int& iters) {
   auto X = [&](double D, double& dX) {
     const double y = 1.0 - D;
     double x = 0.0;
@@ -286,12 +307,7 @@ inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn,
   const double inc0 = dtT * xb0;
   double hi = D0 + inc0;
   if (!(hi < Dstar)) hi = Dstar;
-  auto g = [&](double D) {
-    double dX, slope = 0.0;
-    const double x = X(D, dX);
-    const double xb = (x > 0.0) ? pw.with_slope(x, slope) : 0.0;
-    return Eval{D - D0 - dtT * xb, 1.0 - dtT * slope * dX};
-  };
+  auto g = [&](double D) { return ve_damage_residual(D, D0, dtT, pw, Pn, Ps); };
   const double ftol = 4e-16 * (hi > 1e-300 ? hi : 1e-300);
   // dt T is small in practice (1e-7 to 1e-6): Newton from D0 reaches the solver's own
   // tolerance in one or two steps.  A step is kept only inside the bracket and when its
@@ -322,14 +338,7 @@ inline double ve_damage_step(double D0, double dtT, const PowerB& pw, double Pn,
       D = Dn, gD = e.f, dg = e.df;
     }
   }
-  const double glo = -inc0, ghi = g(hi).f;
-  if (ghi <= 0.0) return std::fmin(hi, 1.0);
-  auto S = bracket_solve(g, D0, hi, glo, ghi, ftol, 200);
-  iters += S.iters;
-  double D = S.x;
-  if (D < D0) D = D0;
-  if (D > 1.0) D = 1.0;
-  return D;
+  return ve_damage_bracket(D0, hi, dtT, pw, Pn, Ps, -inc0, ftol, iters);
 }
 
 // FULL = false: the production step (vepd::BondList): only what the forces and the
@@ -369,11 +378,6 @@ double ep_section(const BondLaw& L, double k, double ks, double* st, double dun,
   return (acc.returns > 0) ? -std::expm1(-xi) : 1.0 - yep;
 }
 
-#if defined(__GNUC__)
-#define VEPD_ALWAYS_INLINE __attribute__((always_inline)) inline
-#else
-#define VEPD_ALWAYS_INLINE inline
-#endif
 template <int NS, int NA, bool DMG, bool FULL = true>
 VEPD_ALWAYS_INLINE void bond_kernel(const BondLaw& L, double* st, double inv_L, double dun, const double* dus, BondOutput& out,
                  Stats* stats) {
@@ -519,7 +523,7 @@ struct AnyKernel {
 template <int NA, bool DMG>
 struct FixedKernel {
   template <int NS>
-  static void run(const BondLaw& L, double* st, double inv_L, double dun, const double* dus, BondOutput& out,
+  VEPD_ALWAYS_INLINE static void run(const BondLaw& L, double* st, double inv_L, double dun, const double* dus, BondOutput& out,
                   Stats* stats) {
     detail::bond_kernel<NS, NA, DMG, false>(L, st, inv_L, dun, dus, out, stats);
   }

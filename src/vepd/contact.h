@@ -268,7 +268,7 @@ inline void Contact::slip(const ContactGeometry& g, const ContactSide& si, const
 }
 
 template <int DIM, Contact::Kind K, class KERNEL>
-inline void Contact::compute_kind(double* hist, const ContactGeometry& g, const ContactConstants& c,
+VEPD_ALWAYS_INLINE void Contact::compute_kind(double* hist, const ContactGeometry& g, const ContactConstants& c,
                                   const ContactSide& si, const ContactSide& sj, double dt, bool update,
                                   ContactResult& res, Stats* stats) const {
   constexpr int NS = (DIM == 2) ? 1 : 3;
