@@ -189,6 +189,21 @@ void FixDampingCundallAsphalt::apply(bool resume)
   // f_k (1 - g sign(f_k v_k)) (Eq. 1), branch-free; a resumed run uses the signs of the
   // last step before the restart (see setup)
   double **f = atom->f, **v = atom->v, **t = atom->torque, **w = atom->omega;
+  // the production case, 2D, every atom, one scale per type, not at a set-up: its own loop
+  if (!resume && scale_ivar < 0 && domain->dimension == 2 && gamma_ang > 0.0 && groupbit == 1) {
+    for (int i = 0; i < nlocal; i++) {
+      const double s = type_scale[type[i]];
+      const double g = MIN(gamma_lin * s, 1.0), ga = MIN(gamma_ang * s, 1.0);
+      double *const sg = signs[i];
+      sg[0] = power_sign(f[i][0], v[i][0]);
+      sg[1] = power_sign(f[i][1], v[i][1]);
+      sg[5] = power_sign(t[i][2], w[i][2]);
+      f[i][0] *= 1.0 - g * sg[0];
+      f[i][1] *= 1.0 - g * sg[1];
+      t[i][2] *= 1.0 - ga * sg[5];
+    }
+    return;
+  }
   // 2D: forces in the plane, torques about z (the others stay 0 under enforce2d)
   const int fend = domain->dimension == 2 ? 2 : 3, tbegin = domain->dimension == 2 ? 2 : 0;
   for (int i = 0; i < nlocal; i++) {
