@@ -8,6 +8,7 @@ add_executable(vepd_unit_tests
   test_linear.cpp
   test_contact.cpp
   test_contact_break.cpp
+  test_bond_list.cpp
   test_rig.cpp
   test_geometry3d.cpp
   test_timestep.cpp
