@@ -173,10 +173,6 @@ void FixDampingCundallAsphalt::post_force(int /*vflag*/)
 
 void FixDampingCundallAsphalt::apply(bool resume)
 {
-  const int nlocal = atom->nlocal;
-  const int *const mask = atom->mask;
-  const int *const type = atom->type;
-
   if (scale_ivar >= 0) {
     if (atom->nmax > nmax) {
       memory->destroy(atom_scale);
@@ -186,39 +182,37 @@ void FixDampingCundallAsphalt::apply(bool resume)
     input->variable->compute_atom(scale_ivar, igroup, atom_scale, 1, 0);
   }
 
-  // f_k (1 - g sign(f_k v_k)) (Eq. 1), branch-free; a resumed run uses the signs of the
-  // last step before the restart (see setup)
+  // one loop per dimension and set-up flag (their tests out of the atom loop)
+  if (domain->dimension == 2)
+    resume ? damp<2, true>() : damp<2, false>();
+  else
+    resume ? damp<3, true>() : damp<3, false>();
+}
+
+// f_k (1 - g sign(f_k v_k)) (Eq. 1), branch-free; at a set-up (RESUME) the signs of the
+// last step before it are used (see setup).  2D: forces in the plane, the torque about z
+// (the others stay 0 under enforce2d).
+template <int DIM, bool RESUME> void FixDampingCundallAsphalt::damp()
+{
+  constexpr int FEND = DIM == 2 ? 2 : 3, TBEGIN = DIM == 2 ? 2 : 0;
+  const int nlocal = atom->nlocal;
+  const int *const mask = atom->mask;
+  const int *const type = atom->type;
   double **f = atom->f, **v = atom->v, **t = atom->torque, **w = atom->omega;
-  // the production case, 2D, every atom, one scale per type, not at a set-up: its own loop
-  if (!resume && scale_ivar < 0 && domain->dimension == 2 && gamma_ang > 0.0 && groupbit == 1) {
-    for (int i = 0; i < nlocal; i++) {
-      const double s = type_scale[type[i]];
-      const double g = MIN(gamma_lin * s, 1.0), ga = MIN(gamma_ang * s, 1.0);
-      double *const sg = signs[i];
-      sg[0] = power_sign(f[i][0], v[i][0]);
-      sg[1] = power_sign(f[i][1], v[i][1]);
-      sg[5] = power_sign(t[i][2], w[i][2]);
-      f[i][0] *= 1.0 - g * sg[0];
-      f[i][1] *= 1.0 - g * sg[1];
-      t[i][2] *= 1.0 - ga * sg[5];
-    }
-    return;
-  }
-  // 2D: forces in the plane, torques about z (the others stay 0 under enforce2d)
-  const int fend = domain->dimension == 2 ? 2 : 3, tbegin = domain->dimension == 2 ? 2 : 0;
+  const bool angular = gamma_ang > 0.0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double s = (scale_ivar >= 0) ? atom_scale[i] : type_scale[type[i]];
     const double g = MIN(gamma_lin * s, 1.0);    // a scale may not reverse the force
     const double ga = MIN(gamma_ang * s, 1.0);
     double *const sg = signs[i];
-    for (int k = 0; k < fend; k++) {
-      if (!(resume && sg[k] != UNKNOWN)) sg[k] = power_sign(f[i][k], v[i][k]);
+    for (int k = 0; k < FEND; k++) {
+      if (!(RESUME && sg[k] != UNKNOWN)) sg[k] = power_sign(f[i][k], v[i][k]);
       f[i][k] *= 1.0 - g * sg[k];
     }
-    if (gamma_ang > 0.0)
-      for (int k = tbegin; k < 3; k++) {
-        if (!(resume && sg[3 + k] != UNKNOWN)) sg[3 + k] = power_sign(t[i][k], w[i][k]);
+    if (angular)
+      for (int k = TBEGIN; k < 3; k++) {
+        if (!(RESUME && sg[3 + k] != UNKNOWN)) sg[3 + k] = power_sign(t[i][k], w[i][k]);
         t[i][k] *= 1.0 - ga * sg[3 + k];
       }
   }

@@ -45,6 +45,7 @@ class FixDampingCundallAsphalt : public Fix {
   static constexpr int NSIGN = 6;  // sign of F_k v_k (k = x, y, z), then of T_k omega_k
   double **signs;                  // per atom, as used at the last step (see setup())
   void apply(bool resume);
+  template <int DIM, bool RESUME> void damp();
 };
 
 }    // namespace LAMMPS_NS

@@ -539,29 +539,41 @@ void PairGranVepd::reset_tallies()
 inline void PairGranVepd::account_bond(int i, int j, const vepd::Contact &c, const double *hist,
                                 const vepd::ContactGeometry &g, const vepd::BondOutput &bo)
 {
-  const bool jtally = eval_newton || j < eval_nlocal;    // newton off: each rank its own atoms
   // the neighbour list keeps a pair while its gap is below the skin: a bond that opens
   // further would be lost at the next rebuild, so stop instead
   if (!bo.broken && -g.overlap > eval_max_gap) bond_gap_error(i, j, c, hist, g);
-  if (bo.just_broken) {
-    tally[i][A_BROKEN] += 1.0;
-    if (jtally) tally[j][A_BROKEN] += 1.0;
-  }
+  if (bo.just_broken) count_break(i, j);
   if (bo.broken || !eval_counts) return;
+  count_intact(i, j, c.id(), bo.d_ve, bo.d_ep);
+}
+
+// A break in the per-atom tallies (newton off: each rank tallies its own atoms).
+inline void PairGranVepd::count_break(int i, int j)
+{
+  tally[i][A_BROKEN] += 1.0;
+  if (eval_newton || j < eval_nlocal) tally[j][A_BROKEN] += 1.0;
+}
+
+// An intact bond in the counts per category and the per-atom tallies (a pair counts once:
+// on its rank when local, by the smaller tag across ranks; newton off: each rank tallies
+// its own atoms).
+inline void PairGranVepd::count_intact(int i, int j, int cat, double d_ve, double d_ep)
+{
+  const bool jtally = eval_newton || j < eval_nlocal;
   if (peratom_on) {
     tally[i][A_INTACT] += 1.0;
-    tally[i][A_DVE] = MAX(tally[i][A_DVE], bo.d_ve);
-    tally[i][A_DEP] = MAX(tally[i][A_DEP], bo.d_ep);
+    tally[i][A_DVE] = MAX(tally[i][A_DVE], d_ve);
+    tally[i][A_DEP] = MAX(tally[i][A_DEP], d_ep);
+    if (jtally) {
+      tally[j][A_INTACT] += 1.0;
+      tally[j][A_DVE] = MAX(tally[j][A_DVE], d_ve);
+      tally[j][A_DEP] = MAX(tally[j][A_DEP], d_ep);
+    }
   }
-  if (peratom_on && jtally) {
-    tally[j][A_INTACT] += 1.0;
-    tally[j][A_DVE] = MAX(tally[j][A_DVE], bo.d_ve);
-    tally[j][A_DEP] = MAX(tally[j][A_DEP], bo.d_ep);
-  }
-  if (eval_newton || j < eval_nlocal || atom->tag[i] < atom->tag[j]) {
-    intact_now[c.id()] += 1.0;
-    if (bo.d_ve > 0.0) dve_now[c.id()] += 1.0;
-    if (bo.d_ep > 0.0) dep_now[c.id()] += 1.0;
+  if (jtally || atom->tag[i] < atom->tag[j]) {
+    intact_now[cat] += 1.0;
+    if (d_ve > 0.0) dve_now[cat] += 1.0;
+    if (d_ep > 0.0) dep_now[cat] += 1.0;
   }
 }
 
@@ -713,8 +725,7 @@ template <int DIM> void PairGranVepd::eval_fast()
   for (const auto &nt : notes) {
     const vepd::BondEntry &b = bondlist.entry(nt);
     if (nt.what == vepd::BondList::BROKE) {
-      tally[b.i][A_BROKEN] += 1.0;
-      if (eval_newton || b.j < eval_nlocal) tally[b.j][A_BROKEN] += 1.0;
+      count_break(b.i, b.j);
     } else {
       vepd::ContactGeometry g;
       const vepd::Contact *c = nullptr;
@@ -748,29 +759,10 @@ template <int DIM> void PairGranVepd::eval_fast()
 // them (as account_bond for the others).
 void PairGranVepd::count_bond_list()
 {
-  const tagint *tag = atom->tag;
   for (int g = 0; g < bondlist.groups(); g++) {
     const vepd::Contact &c = bondlist.contact(g);
-    const int id = c.id();
-    for (const auto &b : bondlist.entries(g)) {
-      if (!c.intact(b.hist)) continue;
-      const bool jtally = eval_newton || b.j < eval_nlocal;
-      if (peratom_on) {
-        tally[b.i][A_INTACT] += 1.0;
-        tally[b.i][A_DVE] = MAX(tally[b.i][A_DVE], b.d_ve);
-        tally[b.i][A_DEP] = MAX(tally[b.i][A_DEP], b.d_ep);
-        if (jtally) {
-          tally[b.j][A_INTACT] += 1.0;
-          tally[b.j][A_DVE] = MAX(tally[b.j][A_DVE], b.d_ve);
-          tally[b.j][A_DEP] = MAX(tally[b.j][A_DEP], b.d_ep);
-        }
-      }
-      if (jtally || tag[b.i] < tag[b.j]) {
-        intact_now[id] += 1.0;
-        if (b.d_ve > 0.0) dve_now[id] += 1.0;
-        if (b.d_ep > 0.0) dep_now[id] += 1.0;
-      }
-    }
+    for (const auto &b : bondlist.entries(g))
+      if (c.intact(b.hist)) count_intact(b.i, b.j, c.id(), b.d_ve, b.d_ep);
   }
 }
 

@@ -153,6 +153,8 @@ class PairGranVepd : public Pair {
   template <int DIM> void build_bond_list();
   template <class F> void for_each_pair(F &&f);
   void count_bond_list();
+  void count_intact(int i, int j, int cat, double d_ve, double d_ep);
+  void count_break(int i, int j);
   void begin_eval();
   void end_eval();
   vepd::BondList bondlist;                      // the intact bonds (eval_fast)

@@ -310,9 +310,9 @@ VEPD_ALWAYS_INLINE double ve_damage_step(double D0, double dtT, const PowerB& pw
   auto g = [&](double D) { return ve_damage_residual(D, D0, dtT, pw, Pn, Ps); };
   const double ftol = 4e-16 * (hi > 1e-300 ? hi : 1e-300);
   // dt T is small in practice (1e-7 to 1e-6): Newton from D0 reaches the solver's own
-  // tolerance in one or two steps.  A step is kept only inside the bracket and when its
-  // residual shows it; otherwise (a kink of X crossed, a large dt T) the safeguarded
-  // solve below.
+  // tolerance in one or two steps.  A step is kept only inside the bracket, and when its
+  // residual or the bound below shows it; otherwise (a kink of X crossed, a large dt T)
+  // the safeguarded solve (ve_damage_bracket).
   {
     double D = D0, dg = 1.0 - dtT * slope0 * dX0, gD = -inc0;  // g(D0), g'(D0)
     // A Newton step is kept without evaluating its residual when a bound proves it within

@@ -50,16 +50,17 @@ void BondList::compute(const AtomArrays& a, double dt, double max_gap, bool coun
     Group& grp = groups_[g];
     if (grp.e.empty()) continue;
     if constexpr (DIM == 2)
-      grp.loop2(grp, grp.e, g, a, dt, max_gap, count, stats, notes);
+      grp.loop2(grp, g, a, dt, max_gap, count, stats, notes);
     else
-      grp.loop3(grp, grp.e, g, a, dt, max_gap, count, stats, notes);
+      grp.loop3(grp, g, a, dt, max_gap, count, stats, notes);
   }
 }
 
 template <int DIM, int NA, bool DMG>
-void BondList::loop(const Group& grp, std::vector<BondEntry>& e, int group, const AtomArrays& a, double dt,
-                    double max_gap, bool count, Stats* stats, std::vector<Note>& notes) {
+void BondList::loop(Group& grp, int group, const AtomArrays& a, double dt, double max_gap, bool count,
+                    Stats* stats, std::vector<Note>& notes) {
   constexpr auto PAIR = Contact::PAIR;
+  std::vector<BondEntry>& e = grp.e;
   const Contact& c = *grp.c;
   const int n = (int) e.size();
   // First every bond's distance and normal, in a short loop of its own: the square root

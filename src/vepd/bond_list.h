@@ -74,18 +74,17 @@ class BondList {
  private:
   struct Group;
   template <int DIM>
-  using Loop = void (*)(const Group&, std::vector<BondEntry>&, int, const AtomArrays&, double, double, bool,
-                        Stats*, std::vector<Note>&);
+  using Loop = void (*)(Group&, int, const AtomArrays&, double, double, bool, Stats*, std::vector<Note>&);
   struct Group {
     const Contact* c = nullptr;
     std::vector<BondEntry> e;
     Loop<2> loop2 = nullptr;
     Loop<3> loop3 = nullptr;
-    mutable std::vector<double> geo;  // the step's r and n per entry (scratch)
+    std::vector<double> geo;  // the step's r and n per entry (scratch)
   };
   template <int DIM, int NA, bool DMG>
-  static void loop(const Group& grp, std::vector<BondEntry>& e, int group, const AtomArrays& a, double dt,
-                   double max_gap, bool count, Stats* stats, std::vector<Note>& notes);
+  static void loop(Group& grp, int group, const AtomArrays& a, double dt, double max_gap, bool count,
+                   Stats* stats, std::vector<Note>& notes);
   template <int DIM>
   static Loop<DIM> pick(int narms, bool dmg);
 
