@@ -167,6 +167,7 @@ struct CaseP {
   double en0, u0, W;  // phase start (e_n, u) and scale
   bool linear;        // phase 1 map (else phase 2)
   double p0 = 0.0;    // phase 1: k en0, or exactly sigma0t at the apex (so r(0) >= 0 there)
+  double y0 = 1.0;    // exp(-xi0)
   mutable int inner = 0;
   struct Out { double r, en, q, dupn, dups, xi, y; };
   Out solve_at(const SPoint& P) const {
@@ -187,27 +188,52 @@ struct CaseP {
     const double sn = p, ae = -c.tp * sn;  // tp k |e_n| >= 0
     // P(y) = dgam g_s = u ks y / (tp (C0 y + tp k |e_n|))
     auto Pf = [&](double y) { return u * ks * y / (c.tp * (c.C0 * y + ae)); };
-    auto h = [&](double xi) {
-      const double y = std::exp(-xi), Pv = Pf(y);
+    double xi_last = xi0, y_last = y0;  // the last point evaluated and its exp(-xi)
+    auto hy = [&](double xi, double y) {
+      const double Pv = Pf(y);
       const double dups = q_tr * Pv / (1.0 + Pv);
       const double dP = u * ks * ae / (c.tp * (c.C0 * y + ae) * (c.C0 * y + ae));
       const double d = y * q_tr * dP / ((1.0 + Pv) * (1.0 + Pv));
       return Eval{xi - xi0 - u * c.ucn_inv - dups * c.ucs_inv, 1.0 + d * c.ucs_inv};
     };
-    const double h0 = h(xi0).f;
+    auto h = [&](double xi) {
+      xi_last = xi;
+      y_last = std::exp(-xi);
+      return hy(xi, y_last);
+    };
+    // h rises (h' >= 1) and h(xi0) < 0 <= h(xi0 - h(xi0)) (dups falls with xi), so the
+    // root lies in (xi0, xi0 - h0].  Newton from xi0, where y = y0 is known: for the
+    // small increments of a step two iterations reach the tolerance.  A step that leaves
+    // the bracket, or no convergence in four: the safeguarded solve on the bracket.
+    const Eval e0 = hy(xi0, y0);
     double xi = xi0;
-    if (h0 < 0.0) {
-      const double hi = xi0 - h0;
-      const double h1 = h(hi).f;
-      if (h1 <= 0.0) xi = hi;
-      else {
-        const double ftol = 4.0 * std::numeric_limits<double>::epsilon() * std::fmax(1.0, hi);
-        auto S = bracket_solve(h, xi0, hi, h0, h1, ftol, c.maxit);
-        inner += S.iters;
-        xi = S.x;
+    if (e0.f < 0.0) {
+      const double hi = xi0 - e0.f;
+      const double ftol = 4.0 * std::numeric_limits<double>::epsilon() * std::fmax(1.0, hi);
+      double lo = xi0, up = hi, flo = e0.f;
+      Eval e = e0;
+      bool done = false;
+      for (int it = 0; it < 4 && !done; ++it) {
+        const double xn = xi - e.f / e.df;
+        if (!(xn > lo && xn <= up)) break;
+        xi = xn;
+        e = h(xi);
+        inner += 1;
+        if (std::fabs(e.f) <= ftol) done = true;
+        else if (e.f < 0.0) lo = xi, flo = e.f;
+        else up = xi;
+      }
+      if (!done) {
+        const double fup = h(up).f;
+        if (!(fup > 0.0)) xi = up;  // h(hi) = 0 (or below by rounding): the root is hi
+        else {
+          auto S = bracket_solve(h, lo, up, flo, fup, ftol, c.maxit);
+          inner += S.iters;
+          xi = S.x;
+        }
       }
     }
-    const double y = std::exp(-xi), Pv = Pf(y);
+    const double y = (xi == xi_last) ? y_last : std::exp(-xi), Pv = Pf(y);
     const double q = q_tr / (1.0 + Pv);
     return Out{yield_residual(c, sn, ks * y * q, y), en, q, u, q_tr * Pv / (1.0 + Pv), xi, y};
   }
@@ -293,6 +319,7 @@ inline EpResult ep_return(const EpConst& c, double k, double ks, double en_tr, d
       double u_min = 0.0, p0 = k * en_tr;
       if (p0 > c.s0t) { en0 = c.s0t / k; u_min = en_tr - en0; p0 = c.s0t; }
       CaseP P1{c, k, ks, q_tr, xi0, en0, u_min, en0, true, p0};
+      P1.y0 = y0;
       if (u_min > 0.0) {  // at the apex: r >= 0, and == 0 only when q_tr is negligible
         const auto oa = P1.solve_at(SPoint{0.0, 1.0});
         R.iters++;
@@ -325,6 +352,7 @@ inline EpResult ep_return(const EpConst& c, double k, double ks, double en_tr, d
     const double W = std::fmax(wscale(y0), std::numeric_limits<double>::min());
     const double Wlow = wscale(ys);
     CaseP P2{c, k, ks, q_tr, xi0, en0, u0, W, false};
+    P2.y0 = y0;
     P2.inner = R.inner;
     auto pt = [](double o) { return SPoint{o / (1.0 + o), 1.0 / (1.0 + o)}; };  // w/W = o
     auto wr = [](const SPoint& P) { return P.s / P.oms; };

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <random>
+#include <string>
 
 #include "helpers.h"
 
@@ -158,6 +159,40 @@ TEST(DilatantReturn, FlowRuleAndDamageInCompressionShear) {
       const FlowCheck r = flow_step(b, p, 0.05 * ey, 40.0 * eys);
       expect_flow_rule(r, "tension trial ending in compression");
       EXPECT_LT(r.sn, 0.0);
+    }
+  }
+}
+
+// The production regime: a damaged bond in compression-shear yielding a little at every
+// step (the creep under the wheel).  The compression side's damage equation (Eq. 18 along
+// the return) is solved by Newton from the old damage; each small increment must end on
+// the surface (Eq. 14), with the damage consistent with the accumulated plastic
+// displacements (Eq. 18) and the flow rule (Eqs. 16-17).  The flow-rule check takes the
+// plastic increments as differences of the stored totals, so for an increment of 1e-6 of
+// the yield displacement it can resolve only about 1e-16/1e-6 = 1e-10 of it.
+TEST(DilatantReturn, SmallIncrementsInCompressionShearStayOnTheSurface) {
+  for (double uc : {1e-3, 0.15e-4}) {
+    const VepdParams p = dilatant(uc);
+    const double k = p.E0 / kL, ks = k / p.k_ratio, eys = p.C0 / ks;
+    Bond b(p, 2, 1e-6, kL);
+    b.step(-2.0 * p.C0 / k);
+    expect_flow_rule(flow_step(b, p, 0.0, 6.0 * eys), "onto the surface");
+    double D = 0.0;
+    for (int i = 0; i < 200; ++i) {
+      const double frac = (i % 2) ? 1e-3 : 1e-6;
+      const FlowCheck r = flow_step(b, p, 0.0, frac * eys);
+      const std::string what = "small increment " + std::to_string(i) + ", uc " + std::to_string(uc);
+      EXPECT_TRUE(r.plastic) << what;
+      EXPECT_FALSE(r.apex) << what;
+      EXPECT_GT(r.dupn, 0.0) << what;
+      EXPECT_GT(r.dups, 0.0) << what;
+      EXPECT_LT(r.sn, 0.0) << what;
+      EXPECT_LT(std::fabs(r.Frel), 1e-10) << what;  // on the surface
+      EXPECT_LT(r.eq18, 1e-13) << what;             // Eq. 18
+      EXPECT_LT(r.flow_rel, 1e-13 / frac) << what;  // Eqs. 16-17, to the check's resolution
+      EXPECT_LT(r.kin_rel, 1e-13 / frac) << what;
+      EXPECT_GT(r.D, D) << what;  // damage grows at every return
+      D = r.D;
     }
   }
 }
