@@ -1,21 +1,25 @@
 #!/usr/bin/python3
-"""2D asphalt-concrete sample generator (seed section 3.2, "Numerical sample creation").
+"""Asphalt-concrete sample generator (seed section 3.2, "Numerical sample creation").
 
-Builds a dense, random, isotropic packing of disks in a W x H mould from a gradation
-table: aggregate disks (d >= threshold, type 1) whose sizes follow the gradation by
-sieve band with a Rosin-Rammler curve inside each band, and mastic disks (d_min <= d <
-threshold, type 2) that fill the rest of the solid area until the target porosity.
-The packing step (radius growth with relaxation) runs in LAMMPS
-(examples/sample/in.sample).  Writes a LAMMPS data file (atom_style sphere) and a
-report (text and JSON).  Algorithm and choices: docs/sample-generation.md.
+Builds a dense, random, isotropic packing of disks in a W x H mould (2D) or of spheres
+in a W x D x H slab (3D, --dim 3: x along the wheel's travel, y across, z up) from a
+gradation table: aggregate particles (d >= threshold, type 1) whose sizes follow the
+gradation by sieve band with a Rosin-Rammler curve inside each band, and mastic
+particles (d_min <= d < threshold, type 2) that fill the rest of the solid area (2D) or
+volume (3D) until the target porosity.  The packing step (radius growth with
+relaxation) runs in LAMMPS (examples/sample/in.sample).  Writes a LAMMPS data file
+(atom_style sphere) and a report (text and JSON).  Algorithm and choices:
+docs/sample-generation.md.
 
   tools/make_sample.py --width 0.2033 --height 0.05 --seed 1 --out sample_203_s1.data
+  tools/make_sample.py --dim 3 --width 0.06 --depth 0.04 --height 0.025 --seed 1 --out slab_60x40x25_s1.data
 
 Lengths on the command line are in metres (units si); the gradation file is in mm and
 percent passing by mass.
 """
 
 import argparse
+import itertools
 import json
 import math
 import os
@@ -38,16 +42,34 @@ VERSION = 1
 # variables of examples/sample/in.sample that the command line may override
 PACK_KEYS = ("ngrow", "nanneal", "nfinal", "vth", "kn", "stiff", "ghot", "gcold", "gv", "dt")
 
-# lowest porosity accepted before trying: the hexagonal packing of equal disks has
-# porosity 1 - pi/sqrt(12) = 0.0931; a polydisperse packing in a walled mould cannot
-# be much denser without large overlaps (docs/sample-generation.md)
-POROSITY_MIN = 0.08
-# highest: above it the disks of a packing without gravity would not touch
-POROSITY_MAX = 0.20
+# the porosity accepted before trying, per dimension (docs/sample-generation.md).
+# 2D: the hexagonal packing of equal disks has porosity 1 - pi/sqrt(12) = 0.0931; a
+# polydisperse packing in a walled mould cannot be much denser without large overlaps;
+# above 0.20 the disks of a packing without gravity would not touch.
+# 3D: the densest packing of equal spheres has 1 - pi/sqrt(18) = 0.2595, random close
+# packing of equal spheres about 0.36; this gradation's spheres first touch near 0.37
+# (measured, 30 x 30 x 20 mm), so the range is 0.22-0.40.
+POROSITY_RANGE = {2: (0.08, 0.20), 3: (0.22, 0.40)}
+# the default target: the seed's 2D value 0.12; in 3D ours, 0.31: the overlaps of the
+# 3D slab are then those of the 2D samples at 0.12 (docs/sample-generation.md)
+POROSITY_DEFAULT = {2: 0.12, 3: 0.31}
+# below this mean coordination (walls included) the particles hardly touch: a loose
+# packing, not a jammed one (a frictionless jammed packing has about 4 in 2D, 6 in 3D)
+MIN_COORDINATION = {2: 3.0, 3: 4.5}
 
 
 class SampleError(Exception):
     pass
+
+
+def extent(args):
+    """The mould's lengths along the axes: (W, H) in 2D, (W, D, H) in 3D (z up)."""
+    return (args.width, args.height) if args.dim == 2 else (args.width, args.depth, args.height)
+
+
+def mould_measure(args):
+    """The mould's area (2D) or volume (3D)."""
+    return args.width * args.height if args.dim == 2 else args.width * args.depth * args.height
 
 
 # ---------------------------------------------------------------------------- input
@@ -131,48 +153,55 @@ class RosinRammler:
         return RosinRammler(math.exp(-c / n), n)
 
 
-def band_sampler(rr, lo, hi, ngrid=801):
+def band_sampler(rr, lo, hi, dim=2, ngrid=801):
     """Inverse CDF by count of the Rosin-Rammler mass distribution restricted to [lo, hi):
-    number density ~ f(d) / d^2 (area ~ d^2, area = mass in 2D)."""
+    number density ~ f(d) / d^dim (mass ~ area ~ d^2 in 2D, ~ volume ~ d^3 in 3D)."""
     d = np.linspace(lo, hi, ngrid)
-    pdf = rr.f(d) / d ** 2
+    pdf = rr.f(d) / d ** dim
     cdf = np.concatenate([[0.0], np.cumsum(0.5 * (pdf[1:] + pdf[:-1]) * np.diff(d))])
     cdf /= cdf[-1]
     return lambda u: float(np.interp(u, cdf, d))
 
 
-def disk_area(d):
-    return math.pi * d * d / 4.0
+def measure(d, dim=2):
+    """The area (2D) or volume (3D) of a particle of diameter d: its mass / density."""
+    return math.pi * d * d / 4.0 if dim == 2 else math.pi * d * d * d / 6.0
 
 
-def fill_band(sample, lo, hi, target, rng):
-    """Diameters in [lo, hi) drawn from sample(u) until their total area reaches target
-    (m^2); the remainder is made exact by enlarging the smallest disks up to hi (or by
-    one more disk).  Returns (diameters, area left unfilled (>0) or overfilled (<0))."""
+def diameter_of(m, dim=2):
+    """The inverse of measure()."""
+    return math.sqrt(4.0 * m / math.pi) if dim == 2 else (6.0 * m / math.pi) ** (1.0 / 3.0)
+
+
+def fill_band(sample, lo, hi, target, rng, dim=2):
+    """Diameters in [lo, hi) drawn from sample(u) until their total area (2D, m^2) or
+    volume (3D, m^3) reaches target; the remainder is made exact by enlarging the smallest
+    particles up to hi (or by one more particle).  Returns (diameters, measure left
+    unfilled (>0) or overfilled (<0))."""
     hi_eff = hi * (1.0 - 1e-9)          # stays below the upper sieve
     ds, total = [], 0.0
     while True:
         d = min(sample(rng.random()), hi_eff)
-        a = disk_area(d)
+        a = measure(d, dim)
         if total + a > target:
             break
         ds.append(d)
         total += a
     rest = target - total
-    if rest >= disk_area(lo):
-        ds.append(math.sqrt(4.0 * rest / math.pi))     # < d <= hi_eff
+    if rest >= measure(lo, dim):
+        ds.append(diameter_of(rest, dim))     # < d <= hi_eff
         rest = 0.0
     else:
         for i in sorted(range(len(ds)), key=lambda k: ds[k]):
             if rest <= 0:
                 break
-            room = disk_area(hi_eff) - disk_area(ds[i])
+            room = measure(hi_eff, dim) - measure(ds[i], dim)
             add = min(room, rest)
-            ds[i] = math.sqrt(4.0 * (disk_area(ds[i]) + add) / math.pi)
+            ds[i] = diameter_of(measure(ds[i], dim) + add, dim)
             rest -= add
-        if rest > 0.5 * disk_area(lo):                 # no room: one more (smallest) disk
+        if rest > 0.5 * measure(lo, dim):                 # no room: one more (smallest) particle
             ds.append(lo)
-            rest -= disk_area(lo)
+            rest -= measure(lo, dim)
     return ds, rest
 
 
@@ -189,7 +218,7 @@ def make_sizes(grad, args, rng):
         rr = RosinRammler.fit(fit_pts)
     else:                                   # a single band: any smooth curve; RR with d0 = top
         rr = RosinRammler(sieves[0][0], 2.0)
-    solid = (1.0 - args.porosity) * args.width * args.height
+    solid = (1.0 - args.porosity) * mould_measure(args)
     bands = []
     for (s1, p1), (s2, p2) in zip(sieves, sieves[1:]):
         bands.append({"lo_mm": s2, "hi_mm": s1, "fraction": p1 - p2, "type": 1})
@@ -203,53 +232,55 @@ def make_sizes(grad, args, rng):
         if target <= 0:
             b["count"], carry = 0, target
             continue
-        ds, carry = fill_band(band_sampler(rr, lo, hi), lo, hi, target, rng)
+        ds, carry = fill_band(band_sampler(rr, lo, hi, args.dim), lo, hi, target, rng, args.dim)
         b["count"] = len(ds)
         disks += [(d, ib) for d in ds]
     return bands, rr, disks, replaced
 
 
 # ------------------------------------------------------------------- placement
-def random_placement(diams, W, H, lam, rng, attempts=2000):
-    """Random sequential addition, largest first, of disks of diameter lam*d without
-    overlap inside the mould.  Returns positions or None if a disk found no place."""
+def random_placement(diams, extent, lam, rng, attempts=2000):
+    """Random sequential addition, largest first, of particles of diameter lam*d without
+    overlap inside the mould [0, extent[k]] (2D: W, H; 3D: W, D, H).  Returns positions
+    (tuples) or None if a particle found no place."""
+    dim = len(extent)
     order = sorted(range(len(diams)), key=lambda i: -diams[i])
     r = [0.5 * lam * d for d in diams]
     cell = 2.0 * min(r) * 1.5
-    nx, ny = max(1, int(W / cell)), max(1, int(H / cell))
-    cx, cy = W / nx, H / ny
+    nc = [max(1, int(L / cell)) for L in extent]
+    cs = [L / n for L, n in zip(extent, nc)]
     grid = {}
     pos = [None] * len(diams)
+
+    def cells(p, ri, pad):
+        return itertools.product(*[range(max(0, int((p[k] - ri) / cs[k]) - pad),
+                                         min(nc[k] - 1, int((p[k] + ri) / cs[k]) + pad) + 1) for k in range(dim)])
     for i in order:
         ri = r[i]
-        if 2 * ri > W or 2 * ri > H:
+        if any(2 * ri > L for L in extent):
             return None
         for _ in range(attempts):
-            x = ri + (W - 2 * ri) * rng.random()
-            y = ri + (H - 2 * ri) * rng.random()
-            i0, i1 = max(0, int((x - ri) / cx) - 1), min(nx - 1, int((x + ri) / cx) + 1)
-            j0, j1 = max(0, int((y - ri) / cy) - 1), min(ny - 1, int((y + ri) / cy) + 1)
+            p = tuple(ri + (L - 2 * ri) * rng.random() for L in extent)
             ok = True
             seen = set()
-            for a in range(i0, i1 + 1):
-                for b in range(j0, j1 + 1):
-                    for k in grid.get((a, b), ()):
-                        if k in seen:
-                            continue
-                        seen.add(k)
-                        dx, dy = x - pos[k][0], y - pos[k][1]
-                        if dx * dx + dy * dy < (ri + r[k]) ** 2:
-                            ok = False
-                            break
-                    if not ok:
+            for key in cells(p, ri, 1):
+                for k in grid.get(key, ()):
+                    if k in seen:
+                        continue
+                    seen.add(k)
+                    q = pos[k]
+                    d2 = 0.0
+                    for a in range(dim):
+                        d2 += (p[a] - q[a]) * (p[a] - q[a])
+                    if d2 < (ri + r[k]) ** 2:
+                        ok = False
                         break
                 if not ok:
                     break
             if ok:
-                pos[i] = (x, y)
-                for a in range(max(0, int((x - ri) / cx)), min(nx - 1, int((x + ri) / cx)) + 1):
-                    for b in range(max(0, int((y - ri) / cy)), min(ny - 1, int((y + ri) / cy)) + 1):
-                        grid.setdefault((a, b), []).append(i)
+                pos[i] = p
+                for key in cells(p, ri, 0):
+                    grid.setdefault(key, []).append(i)
                 break
         else:
             return None
@@ -257,15 +288,17 @@ def random_placement(diams, W, H, lam, rng, attempts=2000):
 
 
 # ------------------------------------------------------------------ analysis
-def contacts(x, y, r, W, H, gap=0.0):
-    """Pairs (i, j, overlap) with r_i + r_j - dist > -gap * min(r) and wall overlaps."""
+def contacts(P, r, extent, gap=0.0):
+    """Pairs (i, j, overlap) with r_i + r_j - dist > -gap * min(r), and the wall overlaps
+    (rows: the lower and the upper wall of each axis in turn).  P: positions (n x dim)."""
     n = len(r)
+    dim = P.shape[1]
+    x = P[:, 0]
     rmax = r.max()
-    cell = 2 * rmax
     order = np.argsort(x)
     xs = x[order]
     pairs = []
-    # sweep in x with a window of 2 rmax (cheap enough for 10^4 disks)
+    # sweep in x with a window of 2 rmax (cheap enough for 10^5 particles)
     j0 = 0
     for a in range(n):
         i = order[a]
@@ -277,19 +310,23 @@ def contacts(x, y, r, W, H, gap=0.0):
         js = js[js > i]
         if len(js) == 0:
             continue
-        d = np.hypot(x[js] - x[i], y[js] - y[i])
+        if dim == 2:
+            d = np.hypot(P[js, 0] - P[i, 0], P[js, 1] - P[i, 1])
+        else:
+            d = np.sqrt(np.sum((P[js] - P[i]) ** 2, axis=1))
         ov = r[i] + r[js] - d
         m = ov > -gap * np.minimum(r[i], r[js])
         for j, o in zip(js[m], ov[m]):
             pairs.append((i, int(j), float(o)))
-    walls = np.stack([r - x, x + r - W, r - y, y + r - H])      # left right bottom top
+    walls = np.stack([w for k in range(dim) for w in (r - P[:, k], P[:, k] + r - extent[k])])
     return pairs, walls
 
 
-def analyse(ids, types, x, y, d, args, bands, grad, rr, replaced, t_pack):
+def analyse(ids, types, P, d, args, bands, grad, rr, replaced, t_pack):
     r = 0.5 * d
     W, H = args.width, args.height
-    pairs, walls = contacts(x, y, r, W, H, gap=0.05)
+    dim = args.dim
+    pairs, walls = contacts(P, r, extent(args), gap=0.05)
     n = len(r)
     z = np.zeros(n, int)
     max_rel, max_abs, worst = 0.0, 0.0, None
@@ -317,13 +354,15 @@ def analyse(ids, types, x, y, d, args, bands, grad, rr, replaced, t_pack):
     wall_rel = float((wall_ov / r).max())
     nwall = int((walls > 0).sum())
     ov = np.array([o / min(r[i], r[j]) for i, j, o in pairs if o > 0]) if nc else np.zeros(1)
-    area = float(np.sum(math.pi * r * r))
-    box = W * H
-    # overlap lenses counted twice in the nominal area: subtract them (and what sticks out)
+    meas = math.pi * r * r if dim == 2 else math.pi * 4.0 / 3.0 * r ** 3   # area or volume of each
+    area = float(np.sum(meas))
+    box = mould_measure(args)
+    # overlap lenses counted twice in the nominal area (volume): subtract them
     lens = 0.0
+    lens_fn = lens_area if dim == 2 else lens_volume
     for i, j, o in pairs:
         if o > 0:
-            lens += lens_area(r[i], r[j], r[i] + r[j] - o)
+            lens += lens_fn(r[i], r[j], r[i] + r[j] - o)
     solid = area
     res = {}
     res["porosity"] = 1.0 - area / box
@@ -333,7 +372,7 @@ def analyse(ids, types, x, y, d, args, bands, grad, rr, replaced, t_pack):
     for s, p in grad:
         if s * 1e-3 < args.threshold * (1 - 1e-12):
             continue
-        passing = 100.0 * float(np.sum((math.pi * r * r)[d < s * 1e-3])) / solid
+        passing = 100.0 * float(np.sum(meas[d < s * 1e-3])) / solid
         sieve_rows.append({"sieve_mm": s, "target_pct": p, "achieved_pct": passing,
                            "error_pct": passing - p})
     counts = {"aggregate": int(np.sum(types == 1)), "mastic": int(np.sum(types == 2))}
@@ -341,9 +380,11 @@ def analyse(ids, types, x, y, d, args, bands, grad, rr, replaced, t_pack):
         "version": VERSION,
         "command": "tools/make_sample.py " + " ".join(shlex.quote(a) for a in sys.argv[1:]),
         "seed": args.seed,
+        "dim": dim,
         "width_m": W, "height_m": H,
         "target_porosity": args.porosity,
-        "porosity_note": "1 - sum(pi r^2)/(W H); porosity_exact subtracts the overlap lenses",
+        "porosity_note": ("1 - sum(pi r^2)/(W H); porosity_exact subtracts the overlap lenses" if dim == 2 else
+                          "1 - sum(4/3 pi r^3)/(W D H); porosity_exact subtracts the overlap lenses"),
         "density_kg_m3": args.density,
         "dmin_m": args.dmin, "threshold_m": args.threshold,
         "natoms": n, "counts": counts,
@@ -370,10 +411,14 @@ def analyse(ids, types, x, y, d, args, bands, grad, rr, replaced, t_pack):
         "p99_overlap_rel": float(np.percentile(ov, 99)),
         "max_wall_overlap_rel": wall_rel,
         "overlap_by_category": by_cat,
-        "fabric_anisotropy": fabric(x, y, pairs),
-        "mass_2mm_disk_kg_per_m": args.density * math.pi * 0.001 ** 2,
+        "fabric_anisotropy": fabric(P, pairs),
         "pack_seconds": t_pack,
     })
+    if dim == 2:
+        res["mass_2mm_disk_kg_per_m"] = args.density * math.pi * 0.001 ** 2
+    else:
+        res["depth_m"] = args.depth
+        res["mass_2mm_sphere_kg"] = args.density * 4.0 / 3.0 * math.pi * 0.001 ** 3
     return res
 
 
@@ -387,22 +432,37 @@ def lens_area(r1, r2, dist):
     return r1 * r1 * (a1 - math.sin(2 * a1) / 2) + r2 * r2 * (a2 - math.sin(2 * a2) / 2)
 
 
-def fabric(x, y, pairs):
-    """Contact fabric anisotropy: 2 * (largest eigenvalue - 1/2) of <n n> over the
-    contacts (0 = isotropic, 1 = all contacts in one direction)."""
-    nn = np.zeros((2, 2))
+def lens_volume(r1, r2, dist):
+    """The volume of the intersection of two spheres at distance dist."""
+    if dist >= r1 + r2:
+        return 0.0
+    if dist <= abs(r1 - r2):
+        return 4.0 / 3.0 * math.pi * min(r1, r2) ** 3
+    return (math.pi * (r1 + r2 - dist) ** 2 *
+            (dist * dist + 2 * dist * (r1 + r2) - 3 * (r1 - r2) ** 2) / (12.0 * dist))
+
+
+def fabric(P, pairs):
+    """Contact fabric anisotropy: the largest minus the smallest eigenvalue of <n n> over
+    the contacts (0 = isotropic, 1 = all contacts in one direction); in 2D that is
+    2 * (largest eigenvalue - 1/2)."""
+    dim = P.shape[1]
+    nn = np.zeros((dim, dim))
     c = 0
     for i, j, o in pairs:
         if o <= 0:
             continue
-        v = np.array([x[j] - x[i], y[j] - y[i]])
-        v /= np.linalg.norm(v)
+        v = P[j] - P[i]
+        v = v / np.linalg.norm(v)
         nn += np.outer(v, v)
         c += 1
     if c == 0:
         return 0.0
     nn /= c
-    return float(2 * (np.linalg.eigvalsh(nn).max() - 0.5))
+    ev = np.linalg.eigvalsh(nn)
+    if dim == 2:
+        return float(2 * (ev.max() - 0.5))
+    return float(ev.max() - ev.min())
 
 
 # ------------------------------------------------------------------------ LAMMPS
@@ -420,13 +480,17 @@ def find_lmp(arg):
     raise SampleError("no LAMMPS found: build the project (build/lmp), or give --lmp or $LMP")
 
 
-def write_init(path, diams, pos, lam, types, W, H):
+def write_init(path, diams, pos, lam, types, ext):
     with open(path, "w") as f:
         f.write("make_sample.py packing start (reduced diameters)\n\n")
         f.write(f"{len(diams)} atoms\n2 atom types\n\n")
-        f.write(f"0 {W!r} xlo xhi\n0 {H!r} ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n")
-        for k, (d, (x, y), t) in enumerate(zip(diams, pos, types), 1):
-            f.write(f"{k} {t} {lam * d!r} 1000 {x!r} {y!r} 0\n")
+        if len(ext) == 2:
+            f.write(f"0 {ext[0]!r} xlo xhi\n0 {ext[1]!r} ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n")
+        else:
+            f.write(f"0 {ext[0]!r} xlo xhi\n0 {ext[1]!r} ylo yhi\n0 {ext[2]!r} zlo zhi\n\nAtoms # sphere\n\n")
+        for k, (d, p, t) in enumerate(zip(diams, pos, types), 1):
+            z = p[2] if len(p) == 3 else 0
+            f.write(f"{k} {t} {lam * d!r} 1000 {p[0]!r} {p[1]!r} {z!r}\n")
 
 
 def run_packing(lmp, workdir, args, lam0):
@@ -434,6 +498,8 @@ def run_packing(lmp, workdir, args, lam0):
                               "-var", "init", "init.data", "-var", "dump", "final.dump",
                               "-var", "width", repr(args.width), "-var", "height", repr(args.height),
                               "-var", "rho", repr(args.density), "-var", "lam0", repr(lam0)]
+    if args.dim == 3:
+        cmd += ["-var", "dim", "3", "-var", "depth", repr(args.depth)]
     cmd += ["-var", "seed", str(1 + args.seed % 900000000)]
     for k in PACK_KEYS + ("model",):
         v = getattr(args, k)
@@ -458,7 +524,7 @@ def run_packing(lmp, workdir, args, lam0):
         packed = asphalt_io.last_frame(os.path.join(workdir, "final.dump")).by_name()
     except asphalt_io.InputError as e:
         raise SampleError(f"the packing step wrote no usable dump: {e}") from None
-    return packed, ke  # columns id type x y radius; kinetic energy at the end (J per m)
+    return packed, ke  # columns id type x y z radius; kinetic energy at the end (2D: J per m; 3D: J)
 
 
 # ------------------------------------------------------------------------ output
@@ -466,27 +532,29 @@ def fmt(v):
     return f"{v:.12e}"
 
 
-def write_data(path, ids, types, d, x, y, args, report):
-    lines = [f"LAMMPS data file: 2D asphalt sample, tools/make_sample.py v{VERSION}, seed {args.seed}, "
-             f"porosity {report['porosity']:.5f}, types 1 aggregate 2 mastic, mass = rho pi r^2 per m "
-             f"(rho {args.density:g} kg/m^3)",
-             "",
-             f"{len(ids)} atoms",
-             "2 atom types",
-             "",
-             f"0 {fmt(args.width)} xlo xhi",
-             f"0 {fmt(args.height)} ylo yhi",
-             "-5.000000000000e-01 5.000000000000e-01 zlo zhi",
-             "",
-             "Atoms # sphere",
-             "",
-             ]
-    # read_data (LAMMPS 29Sep2021) sets mass = 4/3 pi r^3 * density also in 2D: the
-    # density column is 3 rho / (4 r) so that the mass is rho pi r^2 (per metre)
+def write_data(path, ids, types, d, P, args, report):
+    if args.dim == 2:
+        head = (f"LAMMPS data file: 2D asphalt sample, tools/make_sample.py v{VERSION}, seed {args.seed}, "
+                f"porosity {report['porosity']:.5f}, types 1 aggregate 2 mastic, mass = rho pi r^2 per m "
+                f"(rho {args.density:g} kg/m^3)")
+        box = [f"0 {fmt(args.width)} xlo xhi", f"0 {fmt(args.height)} ylo yhi",
+               "-5.000000000000e-01 5.000000000000e-01 zlo zhi"]
+    else:
+        head = (f"LAMMPS data file: 3D asphalt slab, tools/make_sample.py v{VERSION}, seed {args.seed}, "
+                f"porosity {report['porosity']:.5f}, types 1 aggregate 2 mastic, x travel y across z up, "
+                f"mass = rho 4/3 pi r^3 (rho {args.density:g} kg/m^3)")
+        box = [f"0 {fmt(args.width)} xlo xhi", f"0 {fmt(args.depth)} ylo yhi", f"0 {fmt(args.height)} zlo zhi"]
+    lines = [head, "", f"{len(ids)} atoms", "2 atom types", ""] + box + ["", "Atoms # sphere", ""]
     for i in range(len(ids)):
         r = 0.5 * d[i]
-        lines.append(f"{ids[i]} {types[i]} {fmt(d[i])} {fmt(3.0 * args.density / (4.0 * r))} "
-                     f"{fmt(x[i])} {fmt(y[i])} 0")
+        if args.dim == 2:
+            # read_data (LAMMPS 29Sep2021) sets mass = 4/3 pi r^3 * density also in 2D: the
+            # density column is 3 rho / (4 r) so that the mass is rho pi r^2 (per metre)
+            lines.append(f"{ids[i]} {types[i]} {fmt(d[i])} {fmt(3.0 * args.density / (4.0 * r))} "
+                         f"{fmt(P[i, 0])} {fmt(P[i, 1])} 0")
+        else:
+            lines.append(f"{ids[i]} {types[i]} {fmt(d[i])} {fmt(args.density)} "
+                         f"{fmt(P[i, 0])} {fmt(P[i, 1])} {fmt(P[i, 2])}")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
 
@@ -496,13 +564,19 @@ def write_report(base, rep):
         json.dump(rep, f, indent=1, sort_keys=True)
         f.write("\n")
     L = []
-    L.append(f"sample {rep['width_m'] * 1e3:g} x {rep['height_m'] * 1e3:g} mm, seed {rep['seed']}")
+    three = rep.get("dim", 2) == 3
+    what = "spheres" if three else "disks"
+    if three:
+        L.append(f"3D slab {rep['width_m'] * 1e3:g} x {rep['depth_m'] * 1e3:g} x {rep['height_m'] * 1e3:g} mm "
+                 f"(x travel, y across, z up), seed {rep['seed']}")
+    else:
+        L.append(f"sample {rep['width_m'] * 1e3:g} x {rep['height_m'] * 1e3:g} mm, seed {rep['seed']}")
     L.append(f"command: {rep['command']}")
-    L.append(f"disks: {rep['natoms']} (type 1 aggregate {rep['counts']['aggregate']}, "
+    L.append(f"{what}: {rep['natoms']} (type 1 aggregate {rep['counts']['aggregate']}, "
              f"type 2 mastic {rep['counts']['mastic']})")
     L.append(f"porosity: {rep['porosity']:.5f} (target {rep['target_porosity']:g}); "
              f"without the overlap lenses {rep['porosity_exact']:.5f}")
-    L.append("gradation (% passing by area = mass of the solid):")
+    L.append("gradation (% passing by " + ("volume" if three else "area") + " = mass of the solid):")
     L.append("   sieve mm   target   achieved   error")
     for s in rep["gradation"]:
         L.append(f"   {s['sieve_mm']:8g} {s['target_pct']:8.2f} {s['achieved_pct']:10.3f} {s['error_pct']:+7.3f}")
@@ -510,7 +584,8 @@ def write_report(base, rep):
         L.append(f"   {s['sieve_mm']:8g} {s['target_pct']:8.2f}   (below the threshold: mastic fill)")
     L.append(f"Rosin-Rammler inside the bands: d0 = {rep['rosin_rammler']['d0_mm']:.4f} mm, "
              f"n = {rep['rosin_rammler']['n']:.4f}")
-    L.append(f"contacts: {rep['contacts']} disk-disk, {rep['wall_contacts']} disk-wall; mean coordination "
+    one = what[:-1]
+    L.append(f"contacts: {rep['contacts']} {one}-{one}, {rep['wall_contacts']} {one}-wall; mean coordination "
              f"{rep['mean_coordination']:.3f} ({rep['mean_coordination_with_walls']:.3f} with walls); "
              f"rattlers {rep['rattlers']}")
     L.append(f"pairs a gran/vepd deck bonds (gap 0.05 R_min, with mastic): {rep['bonded_pairs_gap_0.05']}")
@@ -521,8 +596,12 @@ def write_report(base, rep):
         L.append(f"   {k:20s} {v['contacts']:6d} contacts, overlap / smaller radius max "
                  f"{v['max_overlap_rel']:.4%}, mean {v['mean_overlap_rel']:.4%}")
     L.append(f"contact fabric anisotropy: {rep['fabric_anisotropy']:.4f} (0 = isotropic)")
-    L.append(f"mass of a 2 mm disk: {rep['mass_2mm_disk_kg_per_m']:.6e} kg per m of thickness")
-    L.append(f"kinetic energy at the end of the packing: {rep['final_ke']:.3e} J per m")
+    if three:
+        L.append(f"mass of a 2 mm sphere: {rep['mass_2mm_sphere_kg']:.6e} kg")
+        L.append(f"kinetic energy at the end of the packing: {rep['final_ke']:.3e} J")
+    else:
+        L.append(f"mass of a 2 mm disk: {rep['mass_2mm_disk_kg_per_m']:.6e} kg per m of thickness")
+        L.append(f"kinetic energy at the end of the packing: {rep['final_ke']:.3e} J per m")
     L.append(f"packing run time: {rep['pack_seconds']:.1f} s (total {rep['total_seconds']:.1f} s)")
     with open(base + ".txt", "w") as f:
         f.write("\n".join(L) + "\n")
@@ -533,13 +612,19 @@ def write_report(base, rep):
 def parse_args(argv):
     p = argparse.ArgumentParser(
         prog="make_sample.py",
-        description="2D asphalt-concrete sample: gradation -> dense random disk packing -> LAMMPS data file",
+        description="asphalt-concrete sample: gradation -> dense random packing of disks (2D) or spheres (3D) "
+                    "-> LAMMPS data file",
         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     p.add_argument("--gradation", default=os.path.join(HERE, "gradations", "AC10.csv"),
                    help="gradation table: sieve size (mm), %% passing by mass")
-    p.add_argument("--width", type=float, default=0.2033, help="mould width W (m)")
+    p.add_argument("--dim", type=int, default=2, choices=(2, 3),
+                   help="2: disks in the W x H mould; 3: spheres in the W x D x H slab (x travel, y across, z up)")
+    p.add_argument("--width", type=float, default=0.2033, help="mould width W (m), along the wheel's travel")
     p.add_argument("--height", type=float, default=0.05, help="mould height H (m)")
-    p.add_argument("--porosity", type=float, default=0.12, help="target porosity (2D)")
+    p.add_argument("--depth", type=float, default=None, help="3D: the slab's extent D across the travel (m)")
+    p.add_argument("--porosity", type=float, default=None,
+                   help="target porosity (default: 0.12 in 2D, the seed's area porosity; 0.31 in 3D, ours: "
+                        "docs/sample-generation.md)")
     p.add_argument("--dmin", type=float, default=0.002, help="smallest disk diameter (m)")
     p.add_argument("--threshold", type=float, default=0.0022,
                    help="aggregate/mastic threshold diameter (m): d >= threshold is aggregate")
@@ -568,9 +653,14 @@ def parse_args(argv):
     def need(cond, msg):
         if not cond:
             p.error(msg)
-    for k in ("width", "height", "dmin", "threshold", "density", "max_overlap", "max_overlap_all", "lam0"):
+    need(a.dim == 3 or a.depth is None, "--depth is for --dim 3 (a 2D mould is W x H)")
+    need(a.dim == 2 or a.depth is not None, "--dim 3 needs --depth D (the slab's extent across the travel, m)")
+    for k in ("width", "height", "dmin", "threshold", "density", "max_overlap", "max_overlap_all", "lam0") + \
+            (("depth",) if a.dim == 3 else ()):
         v = getattr(a, k)
         need(math.isfinite(v) and v > 0, f"--{k.replace('_', '-')} = {v:g} must be a positive number")
+    if a.porosity is None:
+        a.porosity = POROSITY_DEFAULT[a.dim]
     need(math.isfinite(a.porosity) and 0 < a.porosity < 1, f"--porosity = {a.porosity:g} must be in (0, 1)")
     need(a.seed >= 0, f"--seed = {a.seed} must be >= 0")
     need(a.lam0 < 1, f"--lam0 = {a.lam0:g} must be < 1")
@@ -602,12 +692,15 @@ def main(argv=None):
     else:
         note = ""
     dmax = grad[0][0] * 1e-3
-    if dmax > min(args.width, args.height):
-        raise SampleError(f"the mould {args.width * 1e3:g} x {args.height * 1e3:g} mm is too small for the "
+    ext = extent(args)
+    if dmax > min(ext):
+        raise SampleError(f"the mould {' x '.join(f'{L * 1e3:g}' for L in ext)} mm is too small for the "
                           f"largest particle ({grad[0][0]:g} mm, the top sieve of {args.gradation})")
-    if not POROSITY_MIN <= args.porosity <= POROSITY_MAX:
-        raise SampleError(f"porosity {args.porosity:g} is unreachable: a dense random packing of disks at rest "
-                          f"with small overlaps needs {POROSITY_MIN:g} <= porosity <= {POROSITY_MAX:g} "
+    pmin, pmax = POROSITY_RANGE[args.dim]
+    if not pmin <= args.porosity <= pmax:
+        what = "disks" if args.dim == 2 else "spheres"
+        raise SampleError(f"porosity {args.porosity:g} is unreachable: a dense random packing of {what} at rest "
+                          f"with small overlaps needs {pmin:g} <= porosity <= {pmax:g} in {args.dim}D "
                           f"(docs/sample-generation.md)")
     lmp = find_lmp(args.lmp)
     rng = random.Random(args.seed)
@@ -618,7 +711,7 @@ def main(argv=None):
     lam = args.lam0
     pos = None
     for _ in range(8):
-        pos = random_placement(diams, args.width, args.height, lam, rng)
+        pos = random_placement(diams, ext, lam, rng)
         if pos is not None:
             break
         lam *= 0.95
@@ -627,7 +720,7 @@ def main(argv=None):
     # ids: sorted by position (x then y on a 1 mm raster) so that neighbours have near ids
     work = tempfile.mkdtemp(prefix="make-sample-")
     try:
-        write_init(os.path.join(work, "init.data"), diams, pos, lam, types, args.width, args.height)
+        write_init(os.path.join(work, "init.data"), diams, pos, lam, types, ext)
         t1 = time.time()
         a, ke = run_packing(lmp, work, args, lam)
         t_pack = time.time() - t1
@@ -640,10 +733,10 @@ def main(argv=None):
     ty = a["type"].astype(int)
     # the final diameters are the generator's (exact), not LAMMPS's radius column
     d = np.array(diams)[ids - 1]
-    x = np.array([float(fmt(v)) for v in a["x"]])
-    y = np.array([float(fmt(v)) for v in a["y"]])
+    axes = ("x", "y") if args.dim == 2 else ("x", "y", "z")
+    P = np.array([[float(fmt(v)) for v in a[k]] for k in axes]).T
     d = np.array([float(fmt(v)) for v in d])
-    rep = analyse(ids, ty, x, y, d, args, bands, grad, rr, replaced, t_pack)
+    rep = analyse(ids, ty, P, d, args, bands, grad, rr, replaced, t_pack)
     rep["final_ke"] = ke
     rep["total_seconds"] = time.time() - t0
     rep["note"] = note
@@ -663,12 +756,14 @@ def main(argv=None):
             f"porosity {args.porosity:g} is unreachable with small overlaps: the largest overlap is "
             f"{rep['max_overlap_rel']:.3%} of the smaller radius, above --max-overlap-all "
             f"{args.max_overlap_all:g} (report: {base}.report.txt; no data file written)")
-    if rep["mean_coordination_with_walls"] < 3.0:
+    zmin = MIN_COORDINATION[args.dim]
+    if rep["mean_coordination_with_walls"] < zmin:
         raise SampleError(
-            f"porosity {args.porosity:g} is unreachable as a packing at rest: the disks hardly touch (mean "
-            f"coordination {rep['mean_coordination_with_walls']:.2f} < 3; report: {base}.report.txt; "
+            f"porosity {args.porosity:g} is unreachable as a packing at rest: the "
+            f"{'disks' if args.dim == 2 else 'spheres'} hardly touch (mean "
+            f"coordination {rep['mean_coordination_with_walls']:.2f} < {zmin:g}; report: {base}.report.txt; "
             f"no data file written)")
-    write_data(args.out, ids, ty, d, x, y, args, rep)
+    write_data(args.out, ids, ty, d, P, args, rep)
     return 0
 
 

@@ -208,7 +208,8 @@ deck_error(wheel.error.pair_thickness in.wheel_pair "ERROR: Fix wheel/track: thi
 # --- sample generator (tools/make_sample.py; docs/sample-generation.md) -----------------
 foreach(case properties masses determinism error_monotone error_duplicate error_top
              error_dmin error_below_threshold error_porosity error_porosity_packing
-             error_porosity_loose error_box error_args error_gradation_file)
+             error_porosity_loose error_box error_args error_gradation_file
+             3d_properties 3d_error_depth 3d_error_depth_2d 3d_error_porosity 3d_error_box)
   deck_check(sample.${case} check_sample.py ${case} sample)
 endforeach()
 

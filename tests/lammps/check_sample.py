@@ -10,6 +10,9 @@ taken from the report) and the report:
   masses       read_data of the file by our lmp gives mass = rho pi r^2 per metre
   determinism  the same seed gives a byte-identical file, another seed another one
   error_*      each rejected input exits non-zero with its message
+  3d_*         the same for a 3D slab of spheres (--dim 3), 20 x 20 x 15 mm at porosity
+               0.34 (about 435 spheres, ~5 s; a mould this small is dominated by its walls,
+               so it packs less densely than the 3D default 0.31 allows in the demo slab)
 """
 
 import json
@@ -133,20 +136,28 @@ def properties(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
-def masses(args, c):
-    work = tempfile.mkdtemp(prefix="asphalt-sample-")
-    out, _ = generate(args, work, "s1.data", "--seed", 1)
-    _, rows = read_data(out)
+def lmp_masses(args, c, work, out, dim):
+    """Rows (id, type, mass, radius) of the data file as our lmp reads it (None on failure)."""
     deck = os.path.join(work, "in.mass")
     with open(deck, "w") as f:
-        f.write(f"units si\ndimension 2\natom_style sphere\natom_modify map array\nboundary f f p\n"
+        f.write(f"units si\ndimension {dim}\natom_style sphere\natom_modify map array\n"
+                f"boundary f f {'p' if dim == 2 else 'f'}\n"
                 f"read_data {out}\ncompute p all property/atom mass radius\n"
                 f"write_dump all custom mass.dump id type mass radius modify sort id format float %.17g\n")
     r = subprocess.run(shlex.split(args.lmp) + ["-in", deck, "-log", "none", "-nocite"],
                        cwd=work, capture_output=True, text=True, timeout=120)
-    c.true(f"lmp read_data exits 0 ({r.stderr[-300:]})", r.returncode == 0)
-    if r.returncode == 0:
-        got = asphalt_io.last_frame(os.path.join(work, "mass.dump"), arrays=False).rows
+    c.true(f"lmp read_data (dimension {dim}) exits 0 ({r.stderr[-300:]})", r.returncode == 0)
+    if r.returncode != 0:
+        return None
+    return asphalt_io.last_frame(os.path.join(work, "mass.dump"), arrays=False).rows
+
+
+def masses(args, c):
+    work = tempfile.mkdtemp(prefix="asphalt-sample-")
+    out, _ = generate(args, work, "s1.data", "--seed", 1)
+    _, rows = read_data(out)
+    got = lmp_masses(args, c, work, out, 2)
+    if got is not None:
         worst = max(abs(m - RHO * math.pi * rad * rad) / (RHO * math.pi * rad * rad) for _, _, m, rad in got)
         c.true(f"every mass = rho pi r^2 (worst relative error {worst:.2e} < 1e-9)", worst < 1e-9)
         c.true("radius = diameter / 2", all(abs(g[3] - 0.5 * row[2]) < 1e-15 for g, row in zip(got, rows)))
@@ -194,7 +205,114 @@ def _error(args, c, extra, message, grad_text=None):
         shutil.rmtree(work, ignore_errors=True)
 
 
+# ---- 3D (--dim 3): a slab of spheres, x along the travel, y across, z up
+W3, D3, H3, POR3 = 0.02, 0.02, 0.015, 0.34
+
+
+def generate3d(args, work, name, *extra):
+    out = os.path.join(work, name)
+    cmd = [PY, TOOL, "--dim", "3", "--width", str(W3), "--depth", str(D3), "--height", str(H3),
+           "--porosity", str(POR3), "--out", out, "--quiet", "--lmp", args.lmp] + [str(e) for e in extra]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    if r.returncode != 0:
+        sys.stdout.write(r.stdout[-3000:])
+        sys.stderr.write(r.stderr[-3000:])
+        raise SystemExit(f"FAILED: {' '.join(cmd)} exited {r.returncode}")
+    return out
+
+
+def overlaps3d(rows):
+    """Pairs (overlap / smaller radius, types) and wall overlaps / radius of spheres."""
+    out = []
+    for a in range(len(rows)):
+        _, ta, da, _, xa, ya, za = rows[a]
+        for b in range(a + 1, len(rows)):
+            _, tb, db, _, xb, yb, zb = rows[b]
+            s = 0.5 * (da + db)
+            dx, dy, dz = xb - xa, yb - ya, zb - za
+            if abs(dx) < s and abs(dy) < s and abs(dz) < s:
+                o = s - math.sqrt(dx * dx + dy * dy + dz * dz)
+                if o > 0:
+                    out.append((o / (0.5 * min(da, db)), (min(ta, tb), max(ta, tb)), (xb - xa, yb - ya, zb - za)))
+    walls = [max(0.5 * d - x, x + 0.5 * d - W3, 0.5 * d - y, y + 0.5 * d - D3, 0.5 * d - z, z + 0.5 * d - H3)
+             / (0.5 * d) for _, _, d, _, x, y, z in rows]
+    return out, walls
+
+
+def properties_3d(args, c):
+    work = tempfile.mkdtemp(prefix="asphalt-sample3d-")
+    out = generate3d(args, work, "s1.data", "--seed", 1)
+    box, rows = read_data(out)
+    with open(out[:-5] + ".report.json") as f:
+        rep = json.load(f)
+    for k, L in (("x", W3), ("y", D3), ("z", H3)):
+        c.true(f"box {k} = 0..{L}", box[k][0] == 0 and abs(box[k][1] - L) < 1e-15)
+    c.true("every sphere inside the slab in z (not a 2D file)",
+           all(0 < r[6] < H3 for r in rows) and len({round(r[6], 6) for r in rows}) > 50)
+    c.true(f"ids 1..N ({len(rows)})", [r[0] for r in rows] == list(range(1, len(rows) + 1)))
+    c.true(f"a few hundred spheres ({len(rows)})", 300 < len(rows) < 600)
+    bad = [r for r in rows if not ((r[1] == 1 and r[2] >= 0.0022) or (r[1] == 2 and 0.002 <= r[2] < 0.0022))]
+    c.true(f"types by size (1: d >= 2.2 mm, 2: 2.0 <= d < 2.2 mm): {len(bad)} wrong", not bad)
+    c.true("density column = the real density (mass rho 4/3 pi r^3)", all(r[3] == RHO for r in rows))
+    # gradation by volume (= mass); the 9.5-13.2 mm band cannot hold one sphere in this slab
+    # (its 5 % is carried to the band below), so the sieves from 6.7 mm down are exact
+    vol = [math.pi * r[2] ** 3 / 6 for r in rows]
+    total = sum(vol)
+    for s, p in GRAD:
+        got = 100.0 * sum(v for v, r in zip(vol, rows) if r[2] < s * 1e-3) / total
+        rs = next(g for g in rep["gradation"] if g["sieve_mm"] == s)
+        c.close(f"report % passing {s} mm", rs["achieved_pct"], got, atol=1e-6)
+        if s <= 6.7:
+            c.close(f"% passing {s} mm (by volume)", got, p, atol=TOL_GRADATION)
+    por = 1.0 - total / (W3 * D3 * H3)
+    c.close("porosity by volume (nominal)", por, POR3, atol=TOL_POROSITY)
+    c.close("report porosity", rep["porosity"], por, atol=1e-9)
+    c.true(f"porosity without the overlap lenses {rep['porosity_exact']:.4f} a little above the nominal",
+           por <= rep["porosity_exact"] <= por + 0.02)
+    ov, walls = overlaps3d(rows)
+    aa = max([o for o, t, _ in ov if t == (1, 1)] + [0.0])
+    c.true(f"aggregate-aggregate overlap {aa:.4%} < {MAX_LOCKED:.0%}", aa < MAX_LOCKED)
+    c.true(f"wall overlap {max(walls):.4%} < {MAX_LOCKED:.0%}", max(walls) < MAX_LOCKED)
+    mx = max(o for o, _, _ in ov)
+    c.true(f"largest overlap {mx:.4%} < {MAX_ALL:.0%}", mx < MAX_ALL)
+    c.close("report largest overlap", rep["max_overlap_rel"], mx, rtol=1e-6)
+    z = 2.0 * len(ov) / len(rows)
+    c.close("report mean coordination", rep["mean_coordination"], z, rtol=1e-9)
+    c.true(f"mean coordination {z:.3f} >= 4.5 (a jammed 3D packing)", z >= 4.5)
+    # isotropic: the contact directions' second moment near I/3 (no preferred axis)
+    m = [[sum(v[i] * v[j] / (v[0] ** 2 + v[1] ** 2 + v[2] ** 2) for _, _, v in ov) / len(ov) for j in range(3)]
+         for i in range(3)]
+    c.true(f"isotropic contact fabric: <n_k n_k> = {[round(m[k][k], 3) for k in range(3)]} within 0.1 of 1/3",
+           all(abs(m[k][k] - 1.0 / 3.0) < 0.1 for k in range(3)))
+    c.true(f"report fabric anisotropy {rep['fabric_anisotropy']:.3f} < 0.2", rep["fabric_anisotropy"] < 0.2)
+    c.true(f"report: at rest (final KE {rep['final_ke']:.3e} J < 1e-12)", rep["final_ke"] < 1e-12)
+    c.close("report: mass of a 2 mm sphere", rep["mass_2mm_sphere_kg"], RHO * 4 / 3 * math.pi * 1e-9, rtol=1e-12)
+    with open(out[:-5] + ".report.txt") as f:
+        txt = f.read()
+    c.true("text report says 3D slab and spheres", "3D slab" in txt and "spheres:" in txt)
+    # masses as LAMMPS reads them, and the same seed byte-identical
+    got = lmp_masses(args, c, work, out, 3)
+    if got is not None:
+        worst = max(abs(mm - RHO * 4 / 3 * math.pi * rad ** 3) / (RHO * 4 / 3 * math.pi * rad ** 3)
+                    for _, _, mm, rad in got)
+        c.true(f"every mass = rho 4/3 pi r^3 (worst relative error {worst:.2e} < 1e-9)", worst < 1e-9)
+    again = generate3d(args, work, "s1b.data", "--seed", 1)
+    with open(out, "rb") as f1, open(again, "rb") as f2:
+        c.true("same seed: byte-identical 3D data files", f1.read() == f2.read())
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
 CASES = {
+    "3d_properties": properties_3d,
+    "3d_error_depth": lambda a, c: _error(a, c, ["--dim", "3"], "--dim 3 needs --depth D"),
+    "3d_error_depth_2d": lambda a, c: _error(a, c, ["--depth", "0.02"], "--depth is for --dim 3"),
+    "3d_error_porosity": lambda a, c: _error(a, c, ["--dim", "3", "--depth", "0.03", "--porosity", "0.12"],
+                                             "porosity 0.12 is unreachable: a dense random packing of spheres at "
+                                             "rest with small overlaps needs 0.22 <= porosity <= 0.4 in 3D"),
+    "3d_error_box": lambda a, c: _error(a, c, ["--dim", "3", "--depth", "0.01"],
+                                        "the mould 60 x 10 x 30 mm is too small for the largest particle"),
+
     "properties": properties,
     "masses": masses,
     "determinism": determinism,
