@@ -2,7 +2,7 @@
 """Asphalt-concrete sample generator (seed section 3.2, "Numerical sample creation").
 
 Builds a dense, random, isotropic packing of disks in a W x H mould (2D) or of spheres
-in a W x D x H slab (3D, --dim 3: x along the wheel's travel, y across, z up) from a
+in a W x H x D slab (3D, --dim 3: x along the wheel's travel, y up as in 2D, z across) from a
 gradation table: aggregate particles (d >= threshold, type 1) whose sizes follow the
 gradation by sieve band with a Rosin-Rammler curve inside each band, and mastic
 particles (d_min <= d < threshold, type 2) that fill the rest of the solid area (2D) or
@@ -12,7 +12,7 @@ relaxation) runs in LAMMPS (examples/sample/in.sample).  Writes a LAMMPS data fi
 docs/sample-generation.md.
 
   tools/make_sample.py --width 0.2033 --height 0.05 --seed 1 --out sample_203_s1.data
-  tools/make_sample.py --dim 3 --width 0.06 --depth 0.04 --height 0.025 --seed 1 --out slab_60x40x25_s1.data
+  tools/make_sample.py --dim 3 --width 0.06 --height 0.025 --depth 0.04 --seed 1 --out slab_60x25x40_s1.data
 
 Lengths on the command line are in metres (units si); the gradation file is in mm and
 percent passing by mass.
@@ -63,8 +63,8 @@ class SampleError(Exception):
 
 
 def extent(args):
-    """The mould's lengths along the axes: (W, H) in 2D, (W, D, H) in 3D (z up)."""
-    return (args.width, args.height) if args.dim == 2 else (args.width, args.depth, args.height)
+    """The mould's lengths along the axes: (W, H) in 2D, (W, H, D) in 3D (y up, z across)."""
+    return (args.width, args.height) if args.dim == 2 else (args.width, args.height, args.depth)
 
 
 def mould_measure(args):
@@ -541,9 +541,9 @@ def write_data(path, ids, types, d, P, args, report):
                "-5.000000000000e-01 5.000000000000e-01 zlo zhi"]
     else:
         head = (f"LAMMPS data file: 3D asphalt slab, tools/make_sample.py v{VERSION}, seed {args.seed}, "
-                f"porosity {report['porosity']:.5f}, types 1 aggregate 2 mastic, x travel y across z up, "
+                f"porosity {report['porosity']:.5f}, types 1 aggregate 2 mastic, x travel y up z across, "
                 f"mass = rho 4/3 pi r^3 (rho {args.density:g} kg/m^3)")
-        box = [f"0 {fmt(args.width)} xlo xhi", f"0 {fmt(args.depth)} ylo yhi", f"0 {fmt(args.height)} zlo zhi"]
+        box = [f"0 {fmt(args.width)} xlo xhi", f"0 {fmt(args.height)} ylo yhi", f"0 {fmt(args.depth)} zlo zhi"]
     lines = [head, "", f"{len(ids)} atoms", "2 atom types", ""] + box + ["", "Atoms # sphere", ""]
     for i in range(len(ids)):
         r = 0.5 * d[i]
@@ -567,8 +567,8 @@ def write_report(base, rep):
     three = rep.get("dim", 2) == 3
     what = "spheres" if three else "disks"
     if three:
-        L.append(f"3D slab {rep['width_m'] * 1e3:g} x {rep['depth_m'] * 1e3:g} x {rep['height_m'] * 1e3:g} mm "
-                 f"(x travel, y across, z up), seed {rep['seed']}")
+        L.append(f"3D slab {rep['width_m'] * 1e3:g} x {rep['height_m'] * 1e3:g} x {rep['depth_m'] * 1e3:g} mm "
+                 f"(x travel, y up, z across), seed {rep['seed']}")
     else:
         L.append(f"sample {rep['width_m'] * 1e3:g} x {rep['height_m'] * 1e3:g} mm, seed {rep['seed']}")
     L.append(f"command: {rep['command']}")
@@ -618,10 +618,11 @@ def parse_args(argv):
     p.add_argument("--gradation", default=os.path.join(HERE, "gradations", "AC10.csv"),
                    help="gradation table: sieve size (mm), %% passing by mass")
     p.add_argument("--dim", type=int, default=2, choices=(2, 3),
-                   help="2: disks in the W x H mould; 3: spheres in the W x D x H slab (x travel, y across, z up)")
+                   help="2: disks in the W x H mould; 3: spheres in the W x H x D slab (x travel, y up as in 2D, "
+                        "z across)")
     p.add_argument("--width", type=float, default=0.2033, help="mould width W (m), along the wheel's travel")
     p.add_argument("--height", type=float, default=0.05, help="mould height H (m)")
-    p.add_argument("--depth", type=float, default=None, help="3D: the slab's extent D across the travel (m)")
+    p.add_argument("--depth", type=float, default=None, help="3D: the slab's extent D across the travel, in z (m)")
     p.add_argument("--porosity", type=float, default=None,
                    help="target porosity (default: 0.12 in 2D, the seed's area porosity; 0.31 in 3D, ours: "
                         "docs/sample-generation.md)")

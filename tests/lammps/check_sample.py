@@ -10,8 +10,8 @@ taken from the report) and the report:
   masses       read_data of the file by our lmp gives mass = rho pi r^2 per metre
   determinism  the same seed gives a byte-identical file, another seed another one
   error_*      each rejected input exits non-zero with its message
-  3d_*         the same for a 3D slab of spheres (--dim 3), 20 x 20 x 15 mm at porosity
-               0.34 (about 435 spheres, ~5 s; a mould this small is dominated by its walls,
+  3d_*         the same for a 3D slab of spheres (--dim 3), 20 x 15 x 20 mm at porosity
+               0.35 (about 430 spheres, ~5 s; a mould this small is dominated by its walls,
                so it packs less densely than the 3D default 0.31 allows in the demo slab)
 """
 
@@ -205,13 +205,13 @@ def _error(args, c, extra, message, grad_text=None):
         shutil.rmtree(work, ignore_errors=True)
 
 
-# ---- 3D (--dim 3): a slab of spheres, x along the travel, y across, z up
-W3, D3, H3, POR3 = 0.02, 0.02, 0.015, 0.34
+# ---- 3D (--dim 3): a slab of spheres, x along the travel, y up (as in 2D), z across
+W3, D3, H3, POR3 = 0.02, 0.02, 0.015, 0.35
 
 
 def generate3d(args, work, name, *extra):
     out = os.path.join(work, name)
-    cmd = [PY, TOOL, "--dim", "3", "--width", str(W3), "--depth", str(D3), "--height", str(H3),
+    cmd = [PY, TOOL, "--dim", "3", "--width", str(W3), "--height", str(H3), "--depth", str(D3),
            "--porosity", str(POR3), "--out", out, "--quiet", "--lmp", args.lmp] + [str(e) for e in extra]
     r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     if r.returncode != 0:
@@ -234,7 +234,7 @@ def overlaps3d(rows):
                 o = s - math.sqrt(dx * dx + dy * dy + dz * dz)
                 if o > 0:
                     out.append((o / (0.5 * min(da, db)), (min(ta, tb), max(ta, tb)), (xb - xa, yb - ya, zb - za)))
-    walls = [max(0.5 * d - x, x + 0.5 * d - W3, 0.5 * d - y, y + 0.5 * d - D3, 0.5 * d - z, z + 0.5 * d - H3)
+    walls = [max(0.5 * d - x, x + 0.5 * d - W3, 0.5 * d - y, y + 0.5 * d - H3, 0.5 * d - z, z + 0.5 * d - D3)
              / (0.5 * d) for _, _, d, _, x, y, z in rows]
     return out, walls
 
@@ -245,10 +245,10 @@ def properties_3d(args, c):
     box, rows = read_data(out)
     with open(out[:-5] + ".report.json") as f:
         rep = json.load(f)
-    for k, L in (("x", W3), ("y", D3), ("z", H3)):
+    for k, L in (("x", W3), ("y", H3), ("z", D3)):
         c.true(f"box {k} = 0..{L}", box[k][0] == 0 and abs(box[k][1] - L) < 1e-15)
     c.true("every sphere inside the slab in z (not a 2D file)",
-           all(0 < r[6] < H3 for r in rows) and len({round(r[6], 6) for r in rows}) > 50)
+           all(0 < r[6] < D3 for r in rows) and len({round(r[6], 6) for r in rows}) > 50)
     c.true(f"ids 1..N ({len(rows)})", [r[0] for r in rows] == list(range(1, len(rows) + 1)))
     c.true(f"a few hundred spheres ({len(rows)})", 300 < len(rows) < 600)
     bad = [r for r in rows if not ((r[1] == 1 and r[2] >= 0.0022) or (r[1] == 2 and 0.002 <= r[2] < 0.0022))]
@@ -311,7 +311,7 @@ CASES = {
                                              "porosity 0.12 is unreachable: a dense random packing of spheres at "
                                              "rest with small overlaps needs 0.22 <= porosity <= 0.4 in 3D"),
     "3d_error_box": lambda a, c: _error(a, c, ["--dim", "3", "--depth", "0.01"],
-                                        "the mould 60 x 10 x 30 mm is too small for the largest particle"),
+                                        "the mould 60 x 30 x 10 mm is too small for the largest particle"),
 
     "properties": properties,
     "masses": masses,
