@@ -6,8 +6,8 @@
 // with velocity V and spin Omega about its reference point c, so the velocity of its
 // material at p is velocity_at(p) = V + Omega x (p - c); the contact law
 // (vepd::Contact, WALL kind) gets that as the other side's velocity.  A box (the plate,
-// the walls, the rectangular wheel) is one class; a cylindrical wheel that rolls is
-// another class of the same interface.
+// the walls, the rectangular wheel) is one class; the cylindrical wheel that rolls
+// (Cylinder) is another class of the same interface.
 #pragma once
 
 #include <limits>
@@ -73,6 +73,25 @@ class Box : public Surface {
   // the box's absolute bounds now
   double lo(int k) const { return c_[k] + lo_[k]; }
   double hi(int k) const { return c_[k] + hi_[k]; }
+};
+
+// The rolling wheel (issue 19): a solid cylinder of radius Rw whose axis runs along z
+// through its reference point c, across the travel (x) and the vertical (y), from
+// c_z - hw to c_z + hw.  A sphere touches it at the cylinder's point nearest to its
+// centre: the tread (the curved face), the rims (the circles at the ends) and the flat
+// sides act as one body.  A centre inside the cylinder leaves through the nearer of the
+// tread and the sides.  In 2D (z ignored) it is a circle of radius Rw: a disk touches
+// the tread only.  The wheel rolls by its spin about z: with V = (v, 0, 0) and
+// Omega = (0, 0, -v/Rw), the tread's velocity at the bottom, V + Omega x (p - c), is zero.
+class Cylinder : public Surface {
+ public:
+  Cylinder(int dim, double radius, double half_width);
+  bool contact(const double p[3], double R, SurfaceContact& c) const override;
+  double radius() const { return rw_; }
+  double half_width() const { return hw_; }
+
+ private:
+  double rw_, hw_;
 };
 
 }  // namespace rig
