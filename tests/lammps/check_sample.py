@@ -296,6 +296,20 @@ def properties_3d(args, c):
         worst = max(abs(mm - RHO * 4 / 3 * math.pi * rad ** 3) / (RHO * 4 / 3 * math.pi * rad ** 3)
                     for _, _, mm, rad in got)
         c.true(f"every mass = rho 4/3 pi r^3 (worst relative error {worst:.2e} < 1e-9)", worst < 1e-9)
+    # the bonds gran/vepd makes in 3D at its first run = the report's count
+    deck = os.path.join(work, "in.bonds")
+    with open(deck, "w") as f:
+        f.write(f"units si\ndimension 3\natom_style sphere\natom_modify map array\nboundary f f f\n"
+                f"comm_modify vel yes\nnewton off\nread_data {out}\nneighbor 0.0005 bin\n"
+                f"pair_style gran/vepd\npair_coeff * * {os.path.join(ROOT, 'potentials', 'AC10.vepd')} aggregate mastic\n"
+                f"compute bonds all vepd/bonds\nfix integ all nve/sphere\ntimestep 1e-7\n"
+                f"thermo_style custom step c_bonds[16]\nrun 0\nprint \"BONDS $(c_bonds[16])\"\n")
+    r = subprocess.run(shlex.split(args.lmp) + ["-in", deck, "-log", "none", "-nocite"],
+                       cwd=work, capture_output=True, text=True, timeout=120)
+    made = [l.split()[1] for l in r.stdout.splitlines() if l.startswith("BONDS ")]
+    c.true(f"gran/vepd bonds the 3D slab ({r.stderr[-300:]})", r.returncode == 0 and bool(made))
+    if made:
+        c.close("bonds gran/vepd makes = the report's count", float(made[0]), rep["bonded_pairs_gap_0.05"], atol=0)
     again = generate3d(args, work, "s1b.data", "--seed", 1)
     with open(out, "rb") as f1, open(again, "rb") as f2:
         c.true("same seed: byte-identical 3D data files", f1.read() == f2.read())
