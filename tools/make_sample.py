@@ -2,7 +2,8 @@
 """Asphalt-concrete sample generator (seed section 3.2, "Numerical sample creation").
 
 Builds a dense, random, isotropic packing of disks in a W x H mould (2D) or of spheres
-in a W x H x D slab (3D, --dim 3: x along the wheel's travel, y up as in 2D, z across) from a
+in a W x H x D slab (3D, --dim 3: x across the wheel's travel and y up, as in the 2D
+section; z along the travel) from a
 gradation table: aggregate particles (d >= threshold, type 1) whose sizes follow the
 gradation by sieve band with a Rosin-Rammler curve inside each band, and mastic
 particles (d_min <= d < threshold, type 2) that fill the rest of the solid area (2D) or
@@ -12,7 +13,7 @@ relaxation) runs in LAMMPS (examples/sample/in.sample).  Writes a LAMMPS data fi
 docs/sample-generation.md.
 
   tools/make_sample.py --width 0.2033 --height 0.05 --seed 1 --out sample_203_s1.data
-  tools/make_sample.py --dim 3 --width 0.06 --height 0.025 --depth 0.04 --seed 1 --out slab_60x25x40_s1.data
+  tools/make_sample.py --dim 3 --width 0.04 --height 0.025 --depth 0.06 --seed 1 --out slab_40x25x60_s1.data
 
 Lengths on the command line are in metres (units si); the gradation file is in mm and
 percent passing by mass.
@@ -63,7 +64,7 @@ class SampleError(Exception):
 
 
 def extent(args):
-    """The mould's lengths along the axes: (W, H) in 2D, (W, H, D) in 3D (y up, z across)."""
+    """The mould's lengths along the axes: (W, H) in 2D, (W, H, D) in 3D (y up, z along the travel)."""
     return (args.width, args.height) if args.dim == 2 else (args.width, args.height, args.depth)
 
 
@@ -541,7 +542,7 @@ def write_data(path, ids, types, d, P, args, report):
                "-5.000000000000e-01 5.000000000000e-01 zlo zhi"]
     else:
         head = (f"LAMMPS data file: 3D asphalt slab, tools/make_sample.py v{VERSION}, seed {args.seed}, "
-                f"porosity {report['porosity']:.5f}, types 1 aggregate 2 mastic, x travel y up z across, "
+                f"porosity {report['porosity']:.5f}, types 1 aggregate 2 mastic, x across y up z travel, "
                 f"mass = rho 4/3 pi r^3 (rho {args.density:g} kg/m^3)")
         box = [f"0 {fmt(args.width)} xlo xhi", f"0 {fmt(args.height)} ylo yhi", f"0 {fmt(args.depth)} zlo zhi"]
     lines = [head, "", f"{len(ids)} atoms", "2 atom types", ""] + box + ["", "Atoms # sphere", ""]
@@ -568,7 +569,7 @@ def write_report(base, rep):
     what = "spheres" if three else "disks"
     if three:
         L.append(f"3D slab {rep['width_m'] * 1e3:g} x {rep['height_m'] * 1e3:g} x {rep['depth_m'] * 1e3:g} mm "
-                 f"(x travel, y up, z across), seed {rep['seed']}")
+                 f"(x across, y up, z along the travel), seed {rep['seed']}")
     else:
         L.append(f"sample {rep['width_m'] * 1e3:g} x {rep['height_m'] * 1e3:g} mm, seed {rep['seed']}")
     L.append(f"command: {rep['command']}")
@@ -618,11 +619,11 @@ def parse_args(argv):
     p.add_argument("--gradation", default=os.path.join(HERE, "gradations", "AC10.csv"),
                    help="gradation table: sieve size (mm), %% passing by mass")
     p.add_argument("--dim", type=int, default=2, choices=(2, 3),
-                   help="2: disks in the W x H mould; 3: spheres in the W x H x D slab (x travel, y up as in 2D, "
-                        "z across)")
-    p.add_argument("--width", type=float, default=0.2033, help="mould width W (m), along the wheel's travel")
+                   help="2: disks in the W x H mould; 3: spheres in the W x H x D slab (x across the wheel's "
+                        "travel and y up, as in 2D; z along the travel)")
+    p.add_argument("--width", type=float, default=0.2033, help="mould width W (m), across the wheel's path (2D: the section's width)")
     p.add_argument("--height", type=float, default=0.05, help="mould height H (m)")
-    p.add_argument("--depth", type=float, default=None, help="3D: the slab's extent D across the travel, in z (m)")
+    p.add_argument("--depth", type=float, default=None, help="3D: the slab's length D along the wheel's travel, in z (m)")
     p.add_argument("--porosity", type=float, default=None,
                    help="target porosity (default: 0.12 in 2D, the seed's area porosity; 0.31 in 3D, ours: "
                         "docs/sample-generation.md)")
@@ -655,7 +656,7 @@ def parse_args(argv):
         if not cond:
             p.error(msg)
     need(a.dim == 3 or a.depth is None, "--depth is for --dim 3 (a 2D mould is W x H)")
-    need(a.dim == 2 or a.depth is not None, "--dim 3 needs --depth D (the slab's extent across the travel, m)")
+    need(a.dim == 2 or a.depth is not None, "--dim 3 needs --depth D (the slab's length along the travel, m)")
     for k in ("width", "height", "dmin", "threshold", "density", "max_overlap", "max_overlap_all", "lam0") + \
             (("depth",) if a.dim == 3 else ()):
         v = getattr(a, k)

@@ -48,29 +48,27 @@ bool Box::contact(const double p[3], double R, SurfaceContact& c) const {
   return true;
 }
 
-Cylinder::Cylinder(int dim, double radius, double half_width) : Surface(dim), rw_(radius), hw_(half_width) {
-  if (dim != 2 && dim != 3) throw std::invalid_argument("cylinder: dimension must be 2 or 3");
+Cylinder::Cylinder(double radius, double half_width) : Surface(3), rw_(radius), hw_(half_width) {
   if (!(radius > 0.0) || !std::isfinite(radius)) throw std::invalid_argument("cylinder: the radius must be > 0");
-  if (dim == 3 && (!(half_width > 0.0) || !std::isfinite(half_width)))
+  if (!(half_width > 0.0) || !std::isfinite(half_width))
     throw std::invalid_argument("cylinder: the half width must be > 0");
-  for (int k = 0; k < 2; ++k) lo_[k] = -radius, hi_[k] = radius;
-  lo_[2] = (dim == 2) ? -kInf : -half_width;
-  hi_[2] = (dim == 2) ? kInf : half_width;
+  lo_[0] = -half_width, hi_[0] = half_width;
+  for (int k = 1; k < 3; ++k) lo_[k] = -radius, hi_[k] = radius;
 }
 
 bool Cylinder::contact(const double p[3], double R, SurfaceContact& c) const {
-  const double dx = p[0] - c_[0], dy = p[1] - c_[1];
-  const double rho = std::sqrt(dx * dx + dy * dy);
-  const double t = (dim_ == 3) ? p[2] - c_[2] : 0.0;   // axial offset
+  const double t = p[0] - c_[0];                       // axial offset
+  const double dy = p[1] - c_[1], dz = p[2] - c_[2];   // radial
+  const double rho = std::sqrt(dy * dy + dz * dz);
   const double ta = std::fabs(t);
-  const bool out_radial = rho > rw_, out_axial = dim_ == 3 && ta > hw_;
+  const bool out_radial = rho > rw_, out_axial = ta > hw_;
   if (out_radial || out_axial) {
     // the nearest point: the radial part clamped to the tread, the axial part to the sides
     const double s = out_radial ? rw_ / rho : 1.0;
-    c.point[0] = c_[0] + dx * s;
+    c.point[0] = c_[0] + std::min(std::max(t, -hw_), hw_);
     c.point[1] = c_[1] + dy * s;
-    c.point[2] = (dim_ == 3) ? c_[2] + std::min(std::max(t, -hw_), hw_) : p[2];
-    double d[3] = {p[0] - c.point[0], p[1] - c.point[1], p[2] - c.point[2]};
+    c.point[2] = c_[2] + dz * s;
+    const double d[3] = {p[0] - c.point[0], p[1] - c.point[1], p[2] - c.point[2]};
     const double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     if (d2 >= R * R) return false;
     const double dist = std::sqrt(d2);
@@ -79,20 +77,20 @@ bool Cylinder::contact(const double p[3], double R, SurfaceContact& c) const {
     return true;
   }
   // inside: through the tread or a side, whichever is nearer (the tread first on a tie)
-  const double depth_tread = rw_ - rho, depth_side = (dim_ == 3) ? hw_ - ta : kInf;
+  const double depth_tread = rw_ - rho, depth_side = hw_ - ta;
   for (int k = 0; k < 3; ++k) c.point[k] = p[k], c.n[k] = 0.0;
   if (depth_tread <= depth_side) {
     // on the axis the direction is undefined: down (-y), where the sample lies
-    const double ex = rho > 0.0 ? dx / rho : 0.0, ey = rho > 0.0 ? dy / rho : -1.0;
-    c.n[0] = ex;
+    const double ey = rho > 0.0 ? dy / rho : -1.0, ez = rho > 0.0 ? dz / rho : 0.0;
     c.n[1] = ey;
-    c.point[0] = c_[0] + rw_ * ex;
+    c.n[2] = ez;
     c.point[1] = c_[1] + rw_ * ey;
+    c.point[2] = c_[2] + rw_ * ez;
     c.overlap = R + depth_tread;
   } else {
     const double sign = t >= 0.0 ? 1.0 : -1.0;
-    c.n[2] = sign;
-    c.point[2] = c_[2] + sign * hw_;
+    c.n[0] = sign;
+    c.point[0] = c_[0] + sign * hw_;
     c.overlap = R + depth_side;
   }
   return true;

@@ -75,17 +75,17 @@ class Box : public Surface {
   double hi(int k) const { return c_[k] + hi_[k]; }
 };
 
-// The rolling wheel (issue 19): a solid cylinder of radius Rw whose axis runs along z
-// through its reference point c, across the travel (x) and the vertical (y), from
-// c_z - hw to c_z + hw.  A sphere touches it at the cylinder's point nearest to its
-// centre: the tread (the curved face), the rims (the circles at the ends) and the flat
-// sides act as one body.  A centre inside the cylinder leaves through the nearer of the
-// tread and the sides.  In 2D (z ignored) it is a circle of radius Rw: a disk touches
-// the tread only.  The wheel rolls by its spin about z: with V = (v, 0, 0) and
-// Omega = (0, 0, -v/Rw), the tread's velocity at the bottom, V + Omega x (p - c), is zero.
+// The rolling wheel (issue 19): a solid cylinder of radius Rw whose axis runs along x
+// (across the wheel's path, as the 2D section's x) through its reference point c, from
+// c_x - hw to c_x + hw; y is up and the wheel travels along z.  A sphere touches it at
+// the cylinder's point nearest to its centre: the tread (the curved face), the rims (the
+// circles at the ends) and the flat sides act as one body.  A centre inside the cylinder
+// leaves through the nearer of the tread and the sides.  3D only: the 2D section's wheel
+// is a Box.  The wheel rolls by its spin about x: with V = (0, 0, v) and
+// Omega = (v/Rw, 0, 0), the tread's velocity at the bottom, V + Omega x (p - c), is zero.
 class Cylinder : public Surface {
  public:
-  Cylinder(int dim, double radius, double half_width);
+  Cylinder(double radius, double half_width);
   bool contact(const double p[3], double R, SurfaceContact& c) const override;
   double radius() const { return rw_; }
   double half_width() const { return hw_; }

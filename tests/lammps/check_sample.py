@@ -205,7 +205,7 @@ def _error(args, c, extra, message, grad_text=None):
         shutil.rmtree(work, ignore_errors=True)
 
 
-# ---- 3D (--dim 3): a slab of spheres, x along the travel, y up (as in 2D), z across
+# ---- 3D (--dim 3): a slab of spheres, x across the travel and y up (as in 2D), z along it
 W3, D3, H3, POR3 = 0.02, 0.02, 0.015, 0.35
 
 

@@ -90,89 +90,85 @@ TEST(Surface, VelocityOfARigidMotion) {
   EXPECT_DOUBLE_EQ(b.hi(1), 3.0);
 }
 
-// The rolling wheel's cylinder (issue 19): tread, rim, side, inside, 2D circle, rolling.
+// The rolling wheel's cylinder (issue 19; axis along x, y up, travel along z): tread,
+// rim, side, inside, rolling.
 TEST(Surface, CylinderTreadRimSideAndInside) {
   const double Rw = 0.1015, hw = 0.025, R = 0.002;
-  Cylinder w(3, Rw, hw);
-  const double c0[3] = {0.05, 0.12, 0.02};
+  Cylinder w(Rw, hw);
+  const double c0[3] = {0.02, 0.12, 0.05};
   w.move_to(c0);
   SurfaceContact c;
   // under the tread: distance from the axis Rw + R - 1e-4, normal -y, the point on the tread
-  const double p1[3] = {0.05, 0.12 - (Rw + R - 1e-4), 0.03};
+  const double p1[3] = {0.03, 0.12 - (Rw + R - 1e-4), 0.05};
   ASSERT_TRUE(w.contact(p1, R, c));
   EXPECT_NEAR(c.overlap, 1e-4, 1e-15);
   EXPECT_NEAR(c.n[1], -1.0, 1e-15);
   EXPECT_NEAR(c.point[1], 0.12 - Rw, 1e-15);
-  EXPECT_DOUBLE_EQ(c.point[2], 0.03);
-  // oblique under the tread: the normal is radial, the overlap R - (rho - Rw)
+  EXPECT_DOUBLE_EQ(c.point[0], 0.03);
+  // oblique under the tread, ahead of the wheel: the normal is radial in (y, z)
   const double a = 0.3, rho = Rw + 0.5 * R;
-  const double p2[3] = {0.05 + rho * std::sin(a), 0.12 - rho * std::cos(a), 0.02};
+  const double p2[3] = {0.02, 0.12 - rho * std::cos(a), 0.05 + rho * std::sin(a)};
   ASSERT_TRUE(w.contact(p2, R, c));
   EXPECT_NEAR(c.overlap, 0.5 * R, 1e-15);
-  EXPECT_NEAR(c.n[0], std::sin(a), 1e-12);
+  EXPECT_NEAR(c.n[2], std::sin(a), 1e-12);
   EXPECT_NEAR(c.n[1], -std::cos(a), 1e-12);
-  EXPECT_NEAR(c.n[2], 0.0, 1e-15);
+  EXPECT_NEAR(c.n[0], 0.0, 1e-15);
   // beyond the rim (below and beside the end): the nearest point is on the rim circle
-  const double p3[3] = {0.05, 0.12 - Rw - 0.001, 0.02 + hw + 0.001};
+  const double p3[3] = {0.02 + hw + 0.001, 0.12 - Rw - 0.001, 0.05};
   ASSERT_TRUE(w.contact(p3, R, c));
   EXPECT_NEAR(c.overlap, R - 0.001 * std::sqrt(2.0), 1e-15);
   EXPECT_NEAR(c.n[1], -std::sqrt(0.5), 1e-12);
-  EXPECT_NEAR(c.n[2], std::sqrt(0.5), 1e-12);
-  EXPECT_NEAR(c.point[2], 0.02 + hw, 1e-15);
-  // beside the flat side, radially inside: normal +-z
-  const double p4[3] = {0.06, 0.10, 0.02 - hw - 0.0015};
+  EXPECT_NEAR(c.n[0], std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(c.point[0], 0.02 + hw, 1e-15);
+  // beside the flat side, radially inside: normal -x
+  const double p4[3] = {0.02 - hw - 0.0015, 0.10, 0.06};
   ASSERT_TRUE(w.contact(p4, R, c));
   EXPECT_NEAR(c.overlap, 0.0005, 1e-15);
-  EXPECT_DOUBLE_EQ(c.n[2], -1.0);
+  EXPECT_DOUBLE_EQ(c.n[0], -1.0);
   // clear of it
-  const double p5[3] = {0.05, 0.12 - Rw - R - 1e-9, 0.02};
+  const double p5[3] = {0.02, 0.12 - Rw - R - 1e-9, 0.05};
   EXPECT_FALSE(w.contact(p5, R, c));
   // inside, near the tread: out through the tread; near a side: out through the side
-  const double p6[3] = {0.05, 0.12 - Rw + 0.001, 0.02};
+  const double p6[3] = {0.02, 0.12 - Rw + 0.001, 0.05};
   ASSERT_TRUE(w.contact(p6, R, c));
   EXPECT_NEAR(c.overlap, R + 0.001, 1e-15);
   EXPECT_NEAR(c.n[1], -1.0, 1e-15);
-  const double p7[3] = {0.05, 0.12 - 0.05, 0.02 + hw - 0.001};
+  const double p7[3] = {0.02 + hw - 0.001, 0.12 - 0.05, 0.05};
   ASSERT_TRUE(w.contact(p7, R, c));
   EXPECT_NEAR(c.overlap, R + 0.001, 1e-15);
-  EXPECT_DOUBLE_EQ(c.n[2], 1.0);
+  EXPECT_DOUBLE_EQ(c.n[0], 1.0);
   // at the centre of a wheel narrower than its radius: out through a side
   ASSERT_TRUE(w.contact(c0, R, c));
-  EXPECT_DOUBLE_EQ(c.n[2], 1.0);
+  EXPECT_DOUBLE_EQ(c.n[0], 1.0);
   EXPECT_NEAR(c.overlap, R + hw, 1e-15);
-  // 2D: a circle, z ignored (no sides)
-  Cylinder w2(2, Rw, 0.0);
-  w2.move_to(c0);
-  const double q[3] = {0.05, 0.12 - (Rw + R - 1e-4), 5.0};
-  ASSERT_TRUE(w2.contact(q, R, c));
-  EXPECT_NEAR(c.overlap, 1e-4, 1e-15);
-  EXPECT_DOUBLE_EQ(c.point[2], 5.0);
-  // ... and at its centre the direction is down (-y), where the sample lies
-  ASSERT_TRUE(w2.contact(c0, R, c));
+  // on the axis of one wider than its radius: through the tread, down (-y), where the sample lies
+  Cylinder roller(0.01, 0.05);
+  roller.move_to(c0);
+  ASSERT_TRUE(roller.contact(c0, R, c));
   EXPECT_DOUBLE_EQ(c.n[1], -1.0);
-  EXPECT_NEAR(c.overlap, R + Rw, 1e-15);
-  EXPECT_THROW(Cylinder(3, Rw, 0.0), std::invalid_argument);
-  EXPECT_THROW(Cylinder(3, -1.0, hw), std::invalid_argument);
+  EXPECT_NEAR(c.overlap, R + 0.01, 1e-15);
+  EXPECT_THROW(Cylinder(Rw, 0.0), std::invalid_argument);
+  EXPECT_THROW(Cylinder(-1.0, hw), std::invalid_argument);
 }
 
 // The contact point's normal and overlap agree with a brute-force nearest point on the
 // cylinder's surface, and clear_of() never skips a contact (random spheres about it).
 TEST(Surface, CylinderAgreesWithBruteForceAndBounds) {
   const double Rw = 0.1, hw = 0.02;
-  Cylinder w(3, Rw, hw);
-  const double c0[3] = {0.3, 0.2, 0.1};
+  Cylinder w(Rw, hw);
+  const double c0[3] = {0.1, 0.2, 0.3};
   w.move_to(c0);
   std::uint64_t seed = 12345;
   auto u = [&]() { seed = seed * 6364136223846793005ULL + 1442695040888963407ULL; return (seed >> 11) * 0x1p-53; };
   int contacts = 0, outside = 0;
   for (int i = 0; i < 20000; ++i) {
     const double R = 0.001 + 0.004 * u();
-    const double p[3] = {c0[0] + (2 * u() - 1) * (Rw + 0.006), c0[1] + (2 * u() - 1) * (Rw + 0.006),
-                         c0[2] + (2 * u() - 1) * (hw + 0.006)};
+    const double p[3] = {c0[0] + (2 * u() - 1) * (hw + 0.006), c0[1] + (2 * u() - 1) * (Rw + 0.006),
+                         c0[2] + (2 * u() - 1) * (Rw + 0.006)};
     SurfaceContact c;
     const bool touch = w.contact(p, R, c);
     if (w.clear_of(p, R)) EXPECT_FALSE(touch) << i;
-    const double rho = std::hypot(p[0] - c0[0], p[1] - c0[1]), t = std::fabs(p[2] - c0[2]);
+    const double rho = std::hypot(p[1] - c0[1], p[2] - c0[2]), t = std::fabs(p[0] - c0[0]);
     if (rho <= Rw && t <= hw) continue;  // inside: checked above
     ++outside;
     // brute force: the distance to the solid cylinder in the (rho, t) half-plane
@@ -188,24 +184,24 @@ TEST(Surface, CylinderAgreesWithBruteForceAndBounds) {
   EXPECT_GT(outside, 8000);
 }
 
-// Rolling without slip: V = (v, 0, 0), Omega = (0, 0, -v/Rw); the tread's material at the
+// Rolling without slip: V = (0, 0, v), Omega = (v/Rw, 0, 0); the tread's material at the
 // bottom is at rest, at the top it moves at 2v, at the front it moves down at v.
 TEST(Surface, CylinderRollsWithoutSlip) {
   const double Rw = 0.1015, v = 0.18;
-  Cylinder w(3, Rw, 0.025);
-  const double c0[3] = {0.0, 0.2, 0.0}, V[3] = {v, 0.0, 0.0}, W[3] = {0.0, 0.0, -v / Rw};
+  Cylinder w(Rw, 0.025);
+  const double c0[3] = {0.0, 0.2, 0.0}, V[3] = {0.0, 0.0, v}, W[3] = {v / Rw, 0.0, 0.0};
   w.move_to(c0);
   w.set_velocity(V);
   w.set_spin(W);
   double vb[3], vt[3], vf[3];
-  const double bottom[3] = {0.0, 0.2 - Rw, 0.01}, top[3] = {0.0, 0.2 + Rw, 0.0}, front[3] = {Rw, 0.2, 0.0};
+  const double bottom[3] = {0.01, 0.2 - Rw, 0.0}, top[3] = {0.0, 0.2 + Rw, 0.0}, front[3] = {0.0, 0.2, Rw};
   w.velocity_at(bottom, vb);
   w.velocity_at(top, vt);
   w.velocity_at(front, vf);
-  EXPECT_NEAR(vb[0], 0.0, 1e-15);
+  EXPECT_NEAR(vb[2], 0.0, 1e-15);
   EXPECT_NEAR(vb[1], 0.0, 1e-15);
-  EXPECT_NEAR(vt[0], 2.0 * v, 1e-15);
-  EXPECT_NEAR(vf[0], v, 1e-15);
+  EXPECT_NEAR(vt[2], 2.0 * v, 1e-15);
+  EXPECT_NEAR(vf[2], v, 1e-15);
   EXPECT_NEAR(vf[1], -v, 1e-15);
 }
 
