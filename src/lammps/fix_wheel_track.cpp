@@ -38,8 +38,7 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
 {
   if (lmp->citeme) lmp->citeme->add(asphalt_dem::CITE_SEED);
   gauge_now[0] = gauge_now[1] = 0.0;
-  if (domain->dimension != 2)
-    error->all(FLERR, "Fix wheel/track: 3D is not supported yet (the rig is 2D: use 'dimension 2', with z periodic)");
+  rig.settings.dim = domain->dimension;    // 3: the rolling wheel (before the keywords: their units)
   if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix wheel/track requires atom_style sphere (radius, omega, torque)");
   const int first = parse_file_arguments(narg, arg);
@@ -66,7 +65,7 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
    <ID>_WALLS that LAMMPS grows, sorts, migrates and restarts (as fix wall/gran's). */
 void FixWheelTrack::post_constructor()
 {
-  store = asphalt_dem::add_peratom_store(lmp, std::string(id) + "_WALLS", rig::NSURF * nhist);
+  store = asphalt_dem::add_peratom_store(lmp, std::string(id) + "_WALLS", rig.nsurf() * nhist);
 }
 
 FixWheelTrack::~FixWheelTrack()
@@ -77,12 +76,12 @@ FixWheelTrack::~FixWheelTrack()
 
 void FixWheelTrack::set_arrays(int i)
 {
-  for (int k = 0; k < rig::NSURF * nhist; k++) asphalt_dem::peratom_store(store)[i][k] = 0.0;
+  for (int k = 0; k < rig.nsurf() * nhist; k++) asphalt_dem::peratom_store(store)[i][k] = 0.0;
 }
 
 rig::LocalParticles FixWheelTrack::particles() const
 {
-  return {atom->nlocal, atom->x, atom->radius, atom->mask, groupbit};
+  return {atom->nlocal, domain->dimension, atom->x, atom->radius, atom->mask, groupbit};
 }
 
 /* The optional 'file material_1 ... material_N' (else the pair's): read and kept to be
@@ -158,7 +157,8 @@ void FixWheelTrack::init_walls()
   std::vector<vepd::LinearParams> laws = file_walls;
   PairGranVepd *pair = PairGranVepd::find(lmp);
   if (pair) {
-    const std::string msg = rig::adopt_thickness(s, pair->thickness_2d());
+    // (3D: no slab; A_c = pi R^2, seed Eq. 21)
+    const std::string msg = s.dim == 2 ? rig::adopt_thickness(s, pair->thickness_2d()) : std::string();
     if (!msg.empty()) error->all(FLERR, msg);
     const std::vector<std::string> &pm = pair->type_materials();
     laws = asphalt_dem::wall_laws(lmp, *pair->parameter_set(), pm, "Fix wheel/track (pair gran/vepd's file)");
@@ -178,19 +178,20 @@ void FixWheelTrack::init_walls()
 /* The rig's geometry from the keywords and, where not given, from the group's atoms. */
 void FixWheelTrack::set_geometry()
 {
-  double lo[4], glo[4], n, count, cover[2], glob[2];    // see rig::local_extent
+  double lo[6], glo[6], n, count, cover[2], glob[2];    // see rig::local_extent
   rig::local_extent(particles(), lo, n);
-  MPI_Allreduce(lo, glo, 4, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(lo, glo, 6, MPI_DOUBLE, MPI_MIN, world);
   MPI_Allreduce(&n, &count, 1, MPI_DOUBLE, MPI_SUM, world);
   if (count == 0.0) error->all(FLERR, "Fix wheel/track: group {} has no atoms", group->names[igroup]);
   rig::RigGeometry g;
   try {
-    g = rig::lay_out(rig.settings, {glo[0], -glo[1], -glo[2], glo[3]});
+    g = rig::lay_out(rig.settings, {glo[0], -glo[1], -glo[2], glo[3], glo[4], -glo[5]});
   } catch (rig::KeywordError &e) {
     error->all(FLERR, e.what());
   }
   // some centre must be under the wheel; the lowest bottom that clears every particle
-  rig::local_wheel_cover(particles(), g.wheel_x0(), g.wheel_x1(), cover);
+  // (3D: the cylinder at the low end of its stroke, where the load is ramped up)
+  rig::local_wheel_cover(particles(), g.wheel_x0(), g.wheel_x1(), cover, g.wheel_r, g.wheel_zmid - 0.5 * g.travel);
   MPI_Allreduce(cover, glob, 2, MPI_DOUBLE, MPI_MAX, world);
   wheel_clear = glob[1];
   const double wheel_y = rig.settings.wheel_y.or_else(wheel_clear);
@@ -226,7 +227,9 @@ void FixWheelTrack::setup(int /*vflag*/)
   }
   rig.setup(update->ntimestep, update->dt);
   gauge_step = -1;    // atoms may have moved (displace_atoms, run 0) at the same step
-  contacts<2>(false);    // forces at the start of the run; no history update (as wall/gran)
+  // forces at the start of the run; no history update (as wall/gran)
+  if (domain->dimension == 3) contacts<3>(false);
+  else contacts<2>(false);
   update_output_variables();
 }
 
@@ -239,7 +242,8 @@ void FixWheelTrack::reset_dt()
 void FixWheelTrack::post_force(int /*vflag*/)
 {
   rig.move_wheel(update->dt);
-  contacts<2>(true);
+  if (domain->dimension == 3) contacts<3>(true);
+  else contacts<2>(true);
   const rig::StepEvents ev = rig.after_contacts(update->ntimestep, update->dt);
   if (ev.full) {
     measure_gauges(rig.gauge_ref);
@@ -267,7 +271,8 @@ void FixWheelTrack::post_run()
    to rig.reactions (identical on every rank). */
 template <int DIM> void FixWheelTrack::contacts(bool update_history)
 {
-  constexpr int NH = rig::NSURF * (DIM == 2 ? 1 : 3);    // vepd::Contact::wall_history_size
+  constexpr int NS = DIM == 2 ? rig::NSURF_2D : rig::NSURF;    // rig::surface_count
+  constexpr int NH = NS * (DIM == 2 ? 1 : 3);                 // vepd::Contact::wall_history_size
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius;
   const int *type = atom->type, *mask = atom->mask;
@@ -275,6 +280,9 @@ template <int DIM> void FixWheelTrack::contacts(bool update_history)
   double **hist = asphalt_dem::peratom_store(store);
   const auto &surf = rig.surfaces();
   double local[rig::Reactions::COUNT] = {};
+  // 3D: the wheel's contact patch, the touching spheres' extents within the wheel's width
+  double patch[4] = {INFINITY, INFINITY, INFINITY, INFINITY};
+  const double wx0 = rig.geometry.wheel_x0(), wx1 = rig.geometry.wheel_x1();
   asphalt_dem::Extreme inside{0.0, 0, 0};    // the deepest centre inside a surface
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -285,8 +293,8 @@ template <int DIM> void FixWheelTrack::contacts(bool update_history)
       continue;
     }
     const vepd::Contact &wall = walls[type[i] - 1];
-    for (int s = 0; s < rig::NSURF; s++) {
-      double *const h = hist[i] + s * (NH / rig::NSURF);
+    for (int s = 0; s < NS; s++) {
+      double *const h = hist[i] + s * (NH / NS);
       rig::SurfaceContact sc;
       if (!rig.active(s) || !surf[s]->contact(x[i], R, sc)) {
         if (update_history) wall.clear(h);
@@ -306,10 +314,22 @@ template <int DIM> void FixWheelTrack::contacts(bool update_history)
       f[i][0] += res.f[0];
       f[i][1] += res.f[1];
       torque[i][2] += res.ti[2];
+      if (DIM == 3) {
+        f[i][2] += res.f[2];
+        torque[i][0] += res.ti[0];
+        torque[i][1] += res.ti[1];
+        if (s == rig::WHEEL) {
+          patch[0] = std::min(patch[0], std::max(x[i][0] - R, wx0));
+          patch[1] = std::min(patch[1], -std::min(x[i][0] + R, wx1));
+          patch[2] = std::min(patch[2], x[i][2] - R);
+          patch[3] = std::min(patch[3], -(x[i][2] + R));
+        }
+      }
       rig::tally_reaction(s, res.f, std::max(res.k.kn, res.k.kt), local);
     }
   }
   MPI_Allreduce(local, rig.reactions.s, rig::Reactions::COUNT, MPI_DOUBLE, MPI_SUM, world);
+  if (DIM == 3) MPI_Allreduce(patch, rig.reactions.patch, 4, MPI_DOUBLE, MPI_MIN, world);
   // a centre inside a surface has passed through it: the nearest face may now be the far
   // one, and the particle would be pushed out of the mould
   if (rig.reactions.s[rig::Reactions::INSIDE] > 0.0) {

@@ -16,8 +16,32 @@ std::string g(double v, int prec) {
   return buf;
 }
 
+// "F N/m of the load P N/m" (2D); 3D: "F N, p_mean Pa on its contact patch, of the
+// pressure p Pa" or "F N of the load P N"
+std::string carries(const WheelTrack& r) {
+  const RigSettings& st = r.settings;
+  const double F = r.reactions.s[Reactions::WFY];
+  if (st.dim == 2) return g(F / st.thickness, 6) + " N/m of the load " + g(st.load.load, 6) + " N/m";
+  if (st.pressure > 0.0)
+    return g(F, 6) + " N, " + g(r.patch_area() > 0.0 ? F / r.patch_area() : 0.0, 6) +
+           " Pa on its contact patch, of the pressure " + g(st.pressure, 6) + " Pa";
+  return g(F, 6) + " N of the load " + g(st.load.load, 6) + " N";
+}
+
 std::string describe(const RigSettings& st, const RigGeometry& geo, double wheel_y) {
   const LoadSettings& L = st.load;
+  if (st.dim == 3)
+    return std::string("fix wheel/track: 3D ") + (st.confined ? "confined" : "unconfined") +
+           " rig, rolling wheel: sample x [" + g(geo.sample_xlo, 6) + ", " + g(geo.sample_xhi, 6) + "] z [" +
+           g(geo.sample_zlo, 6) + ", " + g(geo.sample_zhi, 6) + "] top y " + g(geo.sample_ytop, 6) + "; plate y " +
+           g(geo.plate_y, 6) + "; end walls at z " + g(geo.sample_zlo, 6) + " and " + g(geo.sample_zhi, 6) +
+           (st.confined ? "; side walls at x " + g(geo.wall_xlo, 6) + " and " + g(geo.wall_xhi, 6) : std::string()) +
+           "; wheel radius " + g(geo.wheel_r, 6) + ", x [" + g(geo.wheel_x0(), 6) + ", " + g(geo.wheel_x1(), 6) +
+           "], bottom y " + g(wheel_y, 6) + ", stroke " + g(geo.travel, 6) + " m about z " + g(geo.wheel_zmid, 6) +
+           " at " + g(L.passes_per_min / 2.0, 6) + " cycles/min from the low end once the load is full; " +
+           (st.pressure > 0.0 ? "mean pressure " + g(st.pressure, 6) + " Pa on the measured contact patch"
+                              : "load " + g(L.load, 6) + " N") +
+           "; gauges at y " + g(geo.gauge_y, 6) + " (band " + g(st.gauge_band, 6) + ")\n";
   return std::string("fix wheel/track: ") + (st.confined ? "confined" : "unconfined") + " rig, " +
          (L.cyclic ? "cyclic" : "static") + (L.cyclic ? (L.haversine ? " (haversine pulses)" : " (square pulses)") : "") +
          " loading: sample x [" + g(geo.sample_xlo, 6) + ", " + g(geo.sample_xhi, 6) + "] top y " +
@@ -37,19 +61,17 @@ std::string start_overlap_error(const double worst[NSURF], const RigSettings& st
            " is below the top of the particles under it (the lowest bottom that clears every particle, corners "
            "and sides included, is y = " + s(wheel_clear) + "): it overlaps particles by up to " + s(worst[WHEEL]) +
            " radii at the start (more than overlap/tol = " + s(tol) + ")";
-  const double where[3] = {geo.plate_y, geo.wall_xlo, geo.wall_xhi};
-  for (int k = 0; k < 3; k++)
-    if (worst[k] > tol)
-      return std::string("Fix wheel/track: ") + surface_name(k) + " (at " + (k == 0 ? "y" : "x") + " = " +
-             s(where[k]) + ") overlaps particles by up to " + s(worst[k]) +
+  const double where[NSURF] = {geo.plate_y, geo.wall_xlo, geo.wall_xhi, 0.0, geo.sample_zlo, geo.sample_zhi};
+  for (int k : {0, 1, 2, 4, 5})
+    if (k < surface_count(st.dim) && worst[k] > tol)
+      return std::string("Fix wheel/track: ") + surface_name(k) + " (at " + (k == 0 ? "y" : k < 3 ? "x" : "z") +
+             " = " + s(where[k]) + ") overlaps particles by up to " + s(worst[k]) +
              " radii at the start (more than overlap/tol = " + s(tol) + "): move it or settle the sample first";
   return "";
 }
 
 std::string full_load_message(const WheelTrack& r, std::int64_t step) {
-  const RigSettings& st = r.settings;
-  return "fix wheel/track: full load: the wheel carries " + g(r.reactions.s[Reactions::WFY] / st.thickness, 6) +
-         " N/m of the load " + g(st.load.load, 6) + " N/m at step " + std::to_string(step) + " (loading time " +
+  return "fix wheel/track: full load: the wheel carries " + carries(r) + " at step " + std::to_string(step) + " (loading time " +
          g(r.clock.t, 6) + " s): the full load is applied, the reference of outputs rut, gauge_left, gauge_right\n";
 }
 
@@ -57,8 +79,7 @@ std::string follow_message(const WheelTrack& r, bool carried, std::int64_t step,
   const RigSettings& st = r.settings;
   const double* R = r.reactions.s;
   if (carried && st.load.cyclic && st.load.haversine) return "";  // the reference is the peak: said above
-  const std::string msg = "the wheel carries " + g(R[Reactions::WFY] / st.thickness, 6) + " N/m of the load " +
-                          g(st.load.load, 6) + " N/m at step " + std::to_string(step) + " (loading time " +
+  const std::string msg = "the wheel carries " + carries(r) + " at step " + std::to_string(step) + " (loading time " +
                           g(r.clock.t, 6) + " s)";
   if (carried) return "fix wheel/track: " + msg + ", (1 - full/tol) = " + s(1.0 - st.load.full_tol) + " of it or more\n";
   return "Fix wheel/track: " + msg + ", below (1 - full/tol) = " + s(1.0 - st.load.full_tol) +
@@ -67,15 +88,13 @@ std::string follow_message(const WheelTrack& r, bool carried, std::int64_t step,
          ": the wheel lags the load (the full-load reference of outputs rut, gauge_left, gauge_right was taken "
          "when the full load was applied, at loading time " + g(r.program.full_load_time(), 6) +
          " s).  A load-controlled wheel on a sample creeping at v lags by K_c v dt / alpha (here " +
-         g(R[Reactions::KC] * std::fabs(r.wheel_v) * dt / st.servo.alpha / st.thickness, 3) +
-         " N/m): settle the sample, or raise servo alpha";
+         g(R[Reactions::KC] * std::fabs(r.wheel_v) * dt / st.servo.alpha / r.force_scale(), 3) +
+         (st.dim == 3 ? " N" : " N/m") + "): settle the sample, or raise servo alpha";
 }
 
 std::string unfinished_full_load(const WheelTrack& r) {
   const LoadSettings& L = r.settings.load;
-  return "Fix wheel/track: at the end of the run the wheel carries " +
-         g(r.reactions.s[Reactions::WFY] / r.settings.thickness, 6) + " N/m of the load " + g(L.load, 6) +
-         " N/m, below (1 - full/tol) = " + s(1.0 - L.full_tol) + " of it, " + g(r.clock.t - L.ramp, 6) +
+  return "Fix wheel/track: at the end of the run the wheel carries " + carries(r) + ", below (1 - full/tol) = " + s(1.0 - L.full_tol) + " of it, " + g(r.clock.t - L.ramp, 6) +
          " s after the full load was applied (a warning follows if it still does at full/wait = " + s(L.full_wait) +
          " s)";
 }

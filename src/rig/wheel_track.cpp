@@ -8,7 +8,9 @@ namespace rig {
 
 namespace {
 constexpr int RESTART_VERSION = 3;
-constexpr int RESTART_SIZE = 27;
+constexpr int RESTART_SIZE = 27;     // 2D
+constexpr int RESTART_SIZE_3D = 38;  // 3D: the 2D record and the stroke's state
+constexpr double kTwoPi = 6.283185307179586;
 
 std::string g6(double v) { return Keywords::str(v); }
 }  // namespace
@@ -60,7 +62,17 @@ Keywords wheel_track_keywords(RigSettings& s) {
   k.add("wheel/height", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.wheel_h = positive(k, "wheel/height", v[0]), s.user_wheel_h = true; });
   k.add("wheel/x", 1, [&s](const Keywords& k, const Keywords::Values& v) { optional_list(k, "wheel/x", v, &s.wheel_x, 1); });
   k.add("wheel/y", 1, [&s](const Keywords& k, const Keywords::Values& v) { optional_list(k, "wheel/y", v, &s.wheel_y, 1); });
-  k.add("load", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.load.load = positive(k, "load", v[0], " (force per unit thickness, N/m)"); });
+  k.add("load", 1, [&s](const Keywords& k, const Keywords::Values& v) {
+    s.load.load = positive(k, "load", v[0], s.dim == 3 ? " (the wheel's force, N)" : " (force per unit thickness, N/m)");
+    s.user_load = true;
+  });
+  k.add("pressure", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.pressure = positive(k, "pressure", v[0], " (Pa)"), s.user_pressure = true; });
+  k.add("wheel/radius", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.wheel_r = positive(k, "wheel/radius", v[0]), s.user_wheel_r = true; });
+  k.add("travel", 1, [&s](const Keywords& k, const Keywords::Values& v) {
+    s.travel.set = true;
+    s.travel.value = k.number("travel", v[0]);
+    if (s.travel.value < 0.0) k.fail("travel = " + g6(s.travel.value) + " must be >= 0");
+  });
   k.add("ramp", 1, [&s](const Keywords& k, const Keywords::Values& v) {
     s.load.ramp = k.number("ramp", v[0]);
     if (s.load.ramp < 0.0) k.fail("ramp = " + g6(s.load.ramp) + " must be >= 0");
@@ -93,7 +105,29 @@ Keywords wheel_track_keywords(RigSettings& s) {
   return k;
 }
 
-void check(const RigSettings& s, const Keywords& k) {
+void check(RigSettings& s, const Keywords& k) {
+  if (s.dim == 2) {
+    const char* key = s.user_pressure ? "pressure" : s.user_wheel_r ? "wheel/radius" : s.travel.set ? "travel" : nullptr;
+    if (key)
+      k.fail(std::string(key) + " is a keyword of the 3D rig (the rolling wheel); the 2D rig's wheel is a "
+             "rectangle (wheel/width, wheel/height) with a load per unit thickness (load, N/m)");
+  } else {
+    if (s.user_thickness)
+      k.fail("thickness is the 2D rig's slab; a 3D sample has its own extent (the contacts' A_c = pi R^2)");
+    if (s.user_wheel_h)
+      k.fail("wheel/height is the 2D rig's rectangle; the 3D wheel is a cylinder: give wheel/radius (and "
+             "wheel/width across the path)");
+    if (s.load.cyclic)
+      k.fail("loading cyclic is the 2D rig's pass pulses; the 3D wheel rolls back and forth under a static "
+             "load (passes/min sets its speed)");
+    if (s.user_load && s.user_pressure)
+      k.fail("give either load (the wheel's force, N) or pressure (the mean pressure on the measured contact "
+             "patch, Pa), not both");
+    // the servo's target: with a pressure (the default) the program's load is that pressure,
+    // times the patch's area each step; with a load, the force itself
+    if (!s.user_load) s.load.load = s.pressure;
+    else s.pressure = 0.0;
+  }
   if (s.load.haversine && !s.load.cyclic) k.fail("pulse haversine needs loading cyclic (a static load has no pulses)");
   if (s.load.cyclic && s.load.t_pass >= 60.0 / s.load.passes_per_min)
     k.fail("pass = " + g6(s.load.t_pass) + " s must be shorter than the pass period 60/passes/min = " +
@@ -101,7 +135,8 @@ void check(const RigSettings& s, const Keywords& k) {
 }
 
 const char* surface_name(int s) {
-  static const char* names[NSURF] = {"the bottom plate", "the left wall", "the right wall", "the wheel"};
+  static const char* names[NSURF] = {"the bottom plate", "the left wall", "the right wall", "the wheel",
+                                     "the near end wall", "the far end wall"};
   return s >= 0 && s < NSURF ? names[s] : "?";
 }
 
@@ -120,8 +155,15 @@ void tally_reaction(int surface, const double f[3], double kmax, double* r) {
     case WHEEL:
       r[Reactions::WFY] -= f[1];
       r[Reactions::WFX] -= f[0];
+      r[Reactions::WFZ] -= f[2];
       r[Reactions::WN] += 1.0;
       r[Reactions::KC] += kmax;
+      break;
+    case END_LO:
+    case END_HI:
+      r[surface == END_LO ? Reactions::ELO : Reactions::EHI] -= f[2];
+      r[Reactions::WALLFY] += f[1];
+      r[Reactions::ENDN] += 1.0;
       break;
   }
 }
@@ -160,6 +202,17 @@ const std::array<OutputName, NOUT>& output_names() {
       {"wheel_xhi", "the wheel's right side (m)"},
       {"wheel_height", "height of the wheel's rectangle (m)"},
       {"confined", "1 if confined (walls present), else 0"},
+      {"wheel_z", "3D: the wheel's axis along the travel (m)"},
+      {"wheel_vz", "3D: the wheel's velocity along the travel (m/s)"},
+      {"wheel_omega", "3D: the wheel's spin about its axis, rolling without slip (rad/s)"},
+      {"rut_mid", "3D: rut depth at the middle station, since the wheel's first pass over it (m)"},
+      {"mid_passes", "3D: passes over the middle station"},
+      {"wheel_fz", "3D: force the sample exerts on the wheel along the travel (N)"},
+      {"end_lo", "3D: force of the particles on the near end wall (z component, N)"},
+      {"end_hi", "3D: force of the particles on the far end wall (z component, N)"},
+      {"patch_area", "3D: the wheel's contact patch: its extents across and along the travel (m^2)"},
+      {"patch_pressure", "3D: the wheel's force over its contact patch (Pa)"},
+      {"wheel_radius", "3D: the wheel's radius (m)"},
   }};
   return names;
 }
@@ -202,7 +255,52 @@ RigGeometry lay_out(const RigSettings& s, const SampleExtent& e) {
     k.fail("the wheel [" + g6(wx0) + ", " + g6(wx1) + "] does not fit between the walls [" + g6(g.wall_xlo) +
            ", " + g6(g.wall_xhi) + "]");
   g.gauge_y = s.gauge_y.or_else(g.plate_y + 0.5 * (g.sample_ytop - g.plate_y));
+  if (s.dim == 3) {
+    // the mould's end walls at the sample's ends along the travel; the stroke about the middle
+    g.sample_zlo = e.zlo;
+    g.sample_zhi = e.zhi;
+    const double length = e.zhi - e.zlo;
+    if (!(length > 0.0)) k.fail("the sample's z range [" + g6(e.zlo) + ", " + g6(e.zhi) + "] is empty");
+    g.wheel_zmid = 0.5 * (e.zlo + e.zhi);
+    g.travel = s.travel.or_else(0.754 * length);
+    g.wheel_r = s.wheel_r;
+    if (g.travel >= length)
+      k.fail("travel = " + g6(g.travel) + " m is not shorter than the sample (" + g6(length) +
+             " m along z, from " + g6(e.zlo) + " to " + g6(e.zhi) + "): the wheel would run onto the end walls");
+  }
   return g;
+}
+
+void WheelTrack::stroke(double t, double& z, double& vz) const {
+  // x(t) = -A cos(2 pi f t) from the low end (at rest there, as the ramp's station):
+  // f = passes/min / 120 (a cycle is two passes), A = travel / 2
+  const RigGeometry& g = geometry;
+  const double A = 0.5 * g.travel, w = kTwoPi * settings.load.passes_per_min / 120.0;
+  if (!full || t < t_full) {
+    z = g.wheel_zmid - A;
+    vz = 0.0;
+    return;
+  }
+  const double ph = w * (t - t_full);
+  z = g.wheel_zmid - A * std::cos(ph);
+  vz = A * w * std::sin(ph);
+}
+
+double WheelTrack::patch_area() const {
+  const double* q = reactions.patch;
+  const double wx = -q[1] - q[0], wz = -q[3] - q[2];
+  return (std::isfinite(wx) && std::isfinite(wz) && wx > 0.0 && wz > 0.0) ? wx * wz : 0.0;
+}
+
+double WheelTrack::passes() const {
+  if (settings.dim == 2) return program.passes(clock.t);
+  // 3D: two passes per cycle of the stroke, from the full-load event
+  return full ? 2.0 * settings.load.passes_per_min / 120.0 * (clock.t - t_full) : 0.0;
+}
+
+double WheelTrack::load_scale() const {
+  if (settings.dim == 2) return settings.thickness;
+  return settings.pressure > 0.0 ? patch_area() : 1.0;
 }
 
 // Over the disks that reach into the wheel's x range (dx = |x - clamp(x, wx0, wx1)| < R):
@@ -215,6 +313,27 @@ double wheel_clearance(double x, double y, double R, double wx0, double wx1) {
   return c;
 }
 
+// The cylinder's bottom at the lowest height that clears the sphere, raised past the
+// round-off of Cylinder::contact (as wheel_clearance for the 2D corner).
+double wheel_clearance_3d(const double p[3], double R, double wx0, double wx1, double rw, double wz) {
+  const double dx = p[0] - std::min(std::max(p[0], wx0), wx1), dz = p[2] - wz;
+  if (std::fabs(dx) >= R) return -kInf;
+  // the nearest point of the cylinder to a sphere beside it is on the rim: the distance
+  // in the (radial, axial) plane is hypot(rho - rw, dx) >= R  <=>  rho >= rw + sqrt(R^2 - dx^2)
+  const double reach = rw + std::sqrt(R * R - dx * dx);
+  if (std::fabs(dz) >= reach) return -kInf;
+  double axis = p[1] + std::sqrt(reach * reach - dz * dz);
+  Cylinder c(rw, 0.5 * (wx1 - wx0));
+  SurfaceContact sc;
+  for (int it = 0; it < 64; ++it) {
+    const double at[3] = {0.5 * (wx0 + wx1), axis, wz};
+    c.move_to(at);
+    if (!c.contact(p, R, sc)) break;
+    axis = std::nextafter(axis, kInf);
+  }
+  return axis - rw;
+}
+
 // ---- the rig's state ----
 
 WheelTrack::WheelTrack(const RigSettings& s) : settings(s), program(s.load) {}
@@ -224,12 +343,17 @@ void WheelTrack::set_geometry(const RigGeometry& g, double wheel_bottom) {
   geometry_set = true;
   wheel_y = wheel_bottom;
   wheel_v = 0.0;
+  if (settings.dim == 3) {
+    stroke(0.0, wheel_z, wheel_vz);  // the low end of the stroke
+    wheel_z_last = wheel_z;
+  }
   place_wheel();
 }
 
 // Static surfaces sit at the origin with absolute bounds (so that c + lo is the bound
-// exactly); the wheel's reference point is its bottom centre.
+// exactly); the wheel's reference point is its bottom centre (2D), its axis (3D).
 void WheelTrack::place_wheel() {
+  if (settings.dim == 3) return place_surfaces_3d();
   const RigGeometry& g = geometry;
   if (surfaces_.empty()) {
     const double plo[3] = {g.plate_xlo, -kInf, -kInf}, phi[3] = {g.plate_xhi, g.plate_y, kInf};
@@ -245,7 +369,7 @@ void WheelTrack::place_wheel() {
   const double V[3] = {0.0, settings.servo_control ? wheel_v : 0.0, 0.0};
   surfaces_[WHEEL]->move_to(c);
   surfaces_[WHEEL]->set_velocity(V);
-  for (int k = 0; k < NSURF; ++k) {
+  for (int k = 0; k < NSURF_2D; ++k) {
     surfaces_[k]->bounds(box_lo_[k], box_hi_[k]);
     if (!active(k)) box_lo_[k][0] = box_lo_[k][1] = kInf;
   }
@@ -255,8 +379,54 @@ void WheelTrack::place_wheel() {
   free_hi_[1] = wheel_y;
 }
 
+void WheelTrack::place_surfaces_3d() {
+  const RigGeometry& g = geometry;
+  if (surfaces_.empty()) {
+    const double plo[3] = {g.plate_xlo, -kInf, -kInf}, phi[3] = {g.plate_xhi, g.plate_y, kInf};
+    const double llo[3] = {-kInf, -kInf, -kInf}, lhi[3] = {g.wall_xlo, kInf, kInf};
+    const double rlo[3] = {g.wall_xhi, -kInf, -kInf}, rhi[3] = {kInf, kInf, kInf};
+    const double elo[3] = {-kInf, -kInf, -kInf}, ehi[3] = {kInf, kInf, g.sample_zlo};
+    const double flo[3] = {-kInf, -kInf, g.sample_zhi}, fhi[3] = {kInf, kInf, kInf};
+    surfaces_.push_back(std::make_unique<Box>(3, plo, phi));
+    surfaces_.push_back(std::make_unique<Box>(3, llo, lhi));
+    surfaces_.push_back(std::make_unique<Box>(3, rlo, rhi));
+    surfaces_.push_back(std::make_unique<Cylinder>(g.wheel_r, 0.5 * g.wheel_w));
+    surfaces_.push_back(std::make_unique<Box>(3, elo, ehi));
+    surfaces_.push_back(std::make_unique<Box>(3, flo, fhi));
+  }
+  const double c[3] = {g.wheel_x, axis_y(), wheel_z};
+  const double V[3] = {0.0, settings.servo_control ? wheel_v : 0.0, wheel_vz};
+  const double W[3] = {wheel_vz / g.wheel_r, 0.0, 0.0};  // rolling without slip
+  surfaces_[WHEEL]->move_to(c);
+  surfaces_[WHEEL]->set_velocity(V);
+  surfaces_[WHEEL]->set_spin(W);
+  for (int k = 0; k < NSURF; ++k) {
+    surfaces_[k]->bounds(box_lo_[k], box_hi_[k]);
+    if (!active(k)) box_lo_[k][0] = box_lo_[k][1] = box_lo_[k][2] = kInf;
+  }
+  free_lo_[0] = settings.confined ? g.wall_xlo : -kInf;
+  free_hi_[0] = settings.confined ? g.wall_xhi : kInf;
+  free_lo_[1] = g.plate_y;
+  free_hi_[1] = wheel_y;
+  free_lo_[2] = g.sample_zlo;
+  free_hi_[2] = g.sample_zhi;
+}
+
+bool WheelTrack::clear_3d(const double p[3], double R) const {
+  for (int s = 0; s < NSURF; ++s) {
+    bool apart = false;
+    for (int k = 0; k < 3; ++k) apart = apart || p[k] - box_hi_[s][k] >= R || box_lo_[s][k] - p[k] >= R;
+    if (!apart) return false;
+  }
+  return true;
+}
+
 void WheelTrack::move_wheel(double dt) {
   if (settings.servo_control) wheel_y += wheel_v * dt;
+  if (settings.dim == 3) {
+    wheel_z_last = wheel_z;
+    stroke(clock.started ? clock.t + dt : 0.0, wheel_z, wheel_vz);
+  }
   place_wheel();
 }
 
@@ -280,7 +450,7 @@ StepEvents WheelTrack::after_contacts(std::int64_t step, double dt) {
     ev.started = true;
   }
   load_now = clock.started ? program.schedule(clock.t) : 0.0;
-  const double t = settings.thickness;
+  const double t = load_scale();
   if (settings.servo_control)
     wheel_v = settings.servo.velocity(load_now * t, r[Reactions::WFY], r[Reactions::KC], dt, touching,
                                       clock.started, load_now);
@@ -289,7 +459,17 @@ StepEvents WheelTrack::after_contacts(std::int64_t step, double dt) {
   if (clock.started && !full && program.full_load_event(clock.t)) {
     full = true;
     y_full = wheel_y;
+    t_full = clock.t;
     ev.full = true;
+  }
+  if (settings.dim == 3 && full) {
+    // the middle station: the wheel's axis crossed it in this step (the device's reading)
+    const double zm = geometry.wheel_zmid, z_prev = wheel_z_last;
+    if ((z_prev - zm) * (wheel_z - zm) <= 0.0 && wheel_z != z_prev) {
+      if (mid_passes == 0.0) y_mid_first = wheel_y;
+      y_mid_last = wheel_y;
+      mid_passes += 1.0;
+    }
   }
   if (full && !followed) {
     const LoadProgram::Follow f = program.follow(clock.t, r[Reactions::WFY], t);
@@ -302,7 +482,7 @@ StepEvents WheelTrack::after_contacts(std::int64_t step, double dt) {
 
 double WheelTrack::output(int n, const double gauge_now[2]) const {
   const double* r = reactions.s;
-  const double t = settings.thickness;
+  const double t = force_scale();
   const bool started = clock.started;
   const RigGeometry& g = geometry;
   switch (n) {
@@ -323,10 +503,10 @@ double WheelTrack::output(int n, const double gauge_now[2]) const {
       const double e = gauge_now[n - OUTLINE_LEFT];
       return geometry_set && std::isfinite(e) ? e : 0.0;
     }
-    case TEST_TIME: return started ? program.test_time(clock.t) : 0.0;
+    case TEST_TIME: return started ? passes() * 60.0 / settings.load.passes_per_min : 0.0;
     case PLATE_FY: return r[Reactions::PFY] / t;
-    case PASSES: return started ? program.passes(clock.t) : 0.0;
-    case CYCLES: return started ? 0.5 * program.passes(clock.t) : 0.0;
+    case PASSES: return started ? passes() : 0.0;
+    case CYCLES: return started ? 0.5 * passes() : 0.0;
     case LOAD_TIME: return clock.t;
     case LOAD_NOW: return load_now;
     case WHEEL_Y: return wheel_y;
@@ -337,6 +517,17 @@ double WheelTrack::output(int n, const double gauge_now[2]) const {
     case WALLS_N: return r[Reactions::WALLN];
     case PHASE: return full ? 2.0 : (started ? 1.0 : 0.0);
     case CONFINED: return settings.confined ? 1.0 : 0.0;
+    case WHEEL_Z: return wheel_z;
+    case WHEEL_VZ: return wheel_vz;
+    case WHEEL_OMEGA: return settings.dim == 3 ? wheel_vz / g.wheel_r : 0.0;
+    case RUT_MID: return mid_passes > 0.0 ? y_mid_first - y_mid_last : 0.0;
+    case MID_PASSES: return mid_passes;
+    case WHEEL_FZ: return r[Reactions::WFZ];
+    case END_LO_FZ: return r[Reactions::ELO];
+    case END_HI_FZ: return r[Reactions::EHI];
+    case PATCH_AREA: return patch_area();
+    case PATCH_PRESSURE: return patch_area() > 0.0 ? r[Reactions::WFY] / patch_area() : 0.0;
+    case WHEEL_R: return settings.dim == 3 ? g.wheel_r : 0.0;
     default: break;
   }
   if (!geometry_set) return 0.0;  // the fixed geometry: 0 until the first set-up placed it
@@ -358,11 +549,17 @@ double WheelTrack::output(int n, const double gauge_now[2]) const {
 
 std::vector<double> WheelTrack::pack() const {
   const RigGeometry& g = geometry;
-  return {(double) RESTART_VERSION, (double) RESTART_SIZE, geometry_set ? 1.0 : 0.0, g.sample_xlo,
+  const bool three = settings.dim == 3;
+  std::vector<double> list = {(double) RESTART_VERSION, (double) (three ? RESTART_SIZE_3D : RESTART_SIZE),
+          geometry_set ? 1.0 : 0.0, g.sample_xlo,
           g.sample_xhi, g.sample_ytop, g.plate_y, g.plate_xlo, g.plate_xhi, g.wall_xlo, g.wall_xhi, g.wheel_x,
           g.wheel_w, g.wheel_h, g.gauge_y, wheel_y, wheel_v, clock.started ? 1.0 : 0.0, clock.t, y_first,
           full ? (followed ? 1.0 : 2.0) : 0.0, y_full, gauge_ref[0], gauge_ref[1], clock.t_base, (double) clock.step_base,
           clock.dt_base};
+  if (three)  // the 2D record, then the stroke's geometry and state
+    list.insert(list.end(), {g.sample_zlo, g.sample_zhi, g.wheel_zmid, g.travel, g.wheel_r, wheel_z, wheel_vz,
+                             t_full, mid_passes, y_mid_first, y_mid_last});
+  return list;
 }
 
 bool WheelTrack::unpack(const double* list) {
@@ -373,9 +570,10 @@ bool WheelTrack::unpack(const double* list) {
                        " build (rig restart data version " + std::to_string(version) + ", this build reads " +
                        std::to_string(RESTART_VERSION) + ": the wall contacts' history is stored differently); "
                        "continue it with the build that wrote it, or start again from the data file");
-  if ((int) list[1] != RESTART_SIZE)
+  const int size = settings.dim == 3 ? RESTART_SIZE_3D : RESTART_SIZE;
+  if ((int) list[1] != size)
     throw KeywordError("Fix wheel/track: corrupt restart data (" + std::to_string((int) list[1]) + " values, " +
-                       std::to_string(RESTART_SIZE) + " expected)");
+                       std::to_string(size) + " expected for the " + std::to_string(settings.dim) + "D rig)");
   int m = 2;
   RigGeometry& g = geometry;
   geometry_set = list[m++] != 0.0;
@@ -395,6 +593,12 @@ bool WheelTrack::unpack(const double* list) {
   clock.t_base = list[m++];
   clock.step_base = (std::int64_t) list[m++];
   clock.dt_base = list[m++];
+  if (settings.dim == 3) {
+    for (double* v : {&g.sample_zlo, &g.sample_zhi, &g.wheel_zmid, &g.travel, &g.wheel_r, &wheel_z, &wheel_vz,
+                      &t_full, &mid_passes, &y_mid_first, &y_mid_last})
+      *v = list[m++];
+    wheel_z_last = wheel_z;
+  }
   surfaces_.clear();  // rebuilt from the restored geometry
   if (geometry_set) place_wheel();
   return geometry_set;
@@ -408,22 +612,27 @@ std::string output_variable(const std::string& id, int n, bool define) {
 
 // ---- this rank's part of the reductions over the group's particles ----
 
-void local_extent(const LocalParticles& p, double lo[4], double& count) {
-  for (int k = 0; k < 4; ++k) lo[k] = kInf;
+void local_extent(const LocalParticles& p, double lo[6], double& count) {
+  for (int k = 0; k < 6; ++k) lo[k] = kInf;
   count = 0.0;
+  const bool three = p.dim == 3;
   p.each([&](const double* x, double R) {
-    const double e[4] = {x[0] - R, -(x[0] + R), -(x[1] + R), x[1] - R};
-    for (int k = 0; k < 4; ++k) lo[k] = std::min(lo[k], e[k]);
+    const double e[6] = {x[0] - R, -(x[0] + R), -(x[1] + R), x[1] - R, three ? x[2] - R : kInf,
+                         three ? -(x[2] + R) : kInf};
+    for (int k = 0; k < 6; ++k) lo[k] = std::min(lo[k], e[k]);
     count += 1.0;
   });
 }
 
-void local_wheel_cover(const LocalParticles& p, double wx0, double wx1, double cover[2]) {
+void local_wheel_cover(const LocalParticles& p, double wx0, double wx1, double cover[2], double rw, double wz) {
   cover[0] = 0.0;
   cover[1] = -kInf;
+  const bool three = p.dim == 3;
   p.each([&](const double* x, double R) {
-    if (x[0] >= wx0 && x[0] <= wx1) cover[0] = 1.0;
-    cover[1] = std::max(cover[1], wheel_clearance(x[0], x[1], R, wx0, wx1));
+    // 3D: a centre under the wheel's width within half its contact chord's reach (R of the sphere)
+    if (x[0] >= wx0 && x[0] <= wx1 && (!three || std::fabs(x[2] - wz) <= R)) cover[0] = 1.0;
+    cover[1] = std::max(cover[1], three ? wheel_clearance_3d(x, R, wx0, wx1, rw, wz)
+                                        : wheel_clearance(x[0], x[1], R, wx0, wx1));
   });
 }
 
@@ -442,7 +651,7 @@ void WheelTrack::local_start_overlaps(const LocalParticles& p, double worst[NSUR
   for (int s = 0; s < NSURF; ++s) worst[s] = 0.0;
   p.each([&](const double* x, double R) {
     SurfaceContact sc;
-    for (int s = 0; s < NSURF; ++s)
+    for (int s = 0; s < nsurf(); ++s)
       if (active(s) && surfaces_[s]->contact(x, R, sc)) worst[s] = std::max(worst[s], sc.overlap / R);
   });
 }

@@ -24,6 +24,7 @@ struct Optional {
 };
 
 struct RigSettings {
+  int dim = 2;                // 3: the rolling wheel (issue 19); set by the adapter from the domain
   bool confined = false;
   LoadSettings load;
   bool servo_control = true;  // false: the wheel never moves (control fixed)
@@ -33,6 +34,13 @@ struct RigSettings {
   double overlap_tol = 0.05, gauge_band = 0.002;
   double wheel_w = 0.05, wheel_h = 0.05;
   bool user_wheel_w = false, user_wheel_h = false;
+  // 3D: the wheel's radius (EN 12697-22 small device: 203 mm diameter), its travel (the
+  // whole stroke along z; default 0.754 of the sample's length, as 230 of 305 mm), and the
+  // load as a mean pressure on the measured contact patch (Pa; 0: 'load' is the force, N)
+  double wheel_r = 0.1015;
+  Optional travel;
+  double pressure = 14000.0;  // the 2D model's 700 N/m over its 50 mm wheel (our estimate)
+  bool user_load = false, user_pressure = false, user_wheel_r = false;
   // geometry keywords (unset: from the atoms at the first set-up)
   Optional sample[3], plate_y, plate_w, walls[2], wheel_x, wheel_y, gauge_y;
   bool any_geometry() const;
@@ -41,11 +49,13 @@ struct RigSettings {
 // The keyword table of fix wheel/track, storing into s; then check() the rules that
 // tie keywords together.
 Keywords wheel_track_keywords(RigSettings& s);
-void check(const RigSettings& s, const Keywords& k);
+// (3D: also sets the program's load from the pressure, or the pressure to 0 with a force load)
+void check(RigSettings& s, const Keywords& k);
 
 // The group's extent: min(x - R), max(x + R), max(y + R), min(y - R).
 struct SampleExtent {
   double xlo = 0.0, xhi = 0.0, ytop = 0.0, ybottom = 0.0;
+  double zlo = 0.0, zhi = 0.0;  // 3D
 };
 
 struct RigGeometry {
@@ -54,6 +64,8 @@ struct RigGeometry {
   double wall_xlo = 0.0, wall_xhi = 0.0;
   double wheel_x = 0.0, wheel_w = 0.05, wheel_h = 0.05;
   double gauge_y = 0.0;
+  // 3D: the sample's z range = the end walls, the middle station, the stroke, the radius
+  double sample_zlo = 0.0, sample_zhi = 0.0, wheel_zmid = 0.0, travel = 0.0, wheel_r = 0.0;
   double wheel_x0() const { return wheel_x - 0.5 * wheel_w; }
   double wheel_x1() const { return wheel_x + 0.5 * wheel_w; }
 };
@@ -62,10 +74,14 @@ RigGeometry lay_out(const RigSettings& s, const SampleExtent& e);
 // The wheel bottom's lowest height that clears a disk (x, y, R): -inf if it does not
 // reach into the wheel's x range [wx0, wx1]; raised past the round-off of Box::contact.
 double wheel_clearance(double x, double y, double R, double wx0, double wx1);
+// 3D: the lowest bottom of the cylinder (radius rw, x range [wx0, wx1], axis at z = wz)
+// that clears the sphere (x, y, z, R); -inf if the sphere cannot reach it.
+double wheel_clearance_3d(const double p[3], double R, double wx0, double wx1, double rw, double wz);
 
 // This rank's particles of the rig's group, as LAMMPS stores them (the adapter's view).
 struct LocalParticles {
   int n = 0;
+  int dim = 2;
   double* const* x = nullptr;
   const double* radius = nullptr;
   const int* mask = nullptr;
@@ -76,23 +92,30 @@ struct LocalParticles {
   }
 };
 // This rank's part of a reduction (the adapter combines the ranks' with MPI):
-// the extent {min(x - R), -max(x + R), -max(y + R), min(y - R)} (MIN) and the count (SUM);
-void local_extent(const LocalParticles& p, double lo[4], double& count);
+// the extent {min(x - R), -max(x + R), -max(y + R), min(y - R), min(z - R), -max(z + R)}
+// (MIN; z: 3D, else +inf) and the count (SUM);
+void local_extent(const LocalParticles& p, double lo[6], double& count);
 // {1 if a centre is under the wheel's x range [wx0, wx1], the lowest wheel bottom that
-// clears every particle} (MAX);
-void local_wheel_cover(const LocalParticles& p, double wx0, double wx1, double cover[2]);
+// clears every particle} (MAX); 3D: the cylinder of radius rw with its axis at z = wz
+void local_wheel_cover(const LocalParticles& p, double wx0, double wx1, double cover[2], double rw = 0.0,
+                       double wz = 0.0);
 // the outline at the gauge height gy +- band: {leftmost edge, -rightmost edge} (MIN).
 void local_outline(const LocalParticles& p, double gy, double band, double lo[2]);
 
 // The reactions of one step, summed over the atoms (identical on every rank after the
 // adapter's sum); forces on the slab of thickness t.
 struct Reactions {
-  enum { WFY = 0, WFX, WN, KC, LFX, RFX, WALLFY, PFY, PN, WALLN, INSIDE, COUNT };
+  enum { WFY = 0, WFX, WN, KC, LFX, RFX, WALLFY, PFY, PN, WALLN, INSIDE, WFZ, ELO, EHI, ENDN, COUNT };
   double s[COUNT] = {};
+  // 3D: the wheel's contact patch, {min x, -max x, min z, -max z} of the touching spheres'
+  // extents within the wheel's width (MIN over the ranks; +inf without contact)
+  double patch[4] = {};
 };
 
-// The rig's surfaces in a fixed order (each has its history slots per atom).
-enum SurfaceId { PLATE = 0, LEFT = 1, RIGHT = 2, WHEEL = 3, NSURF = 4 };
+// The rig's surfaces in a fixed order (each has its history slots per atom): the 2D rig
+// has the first NSURF_2D, the 3D one also the end walls across the travel (z).
+enum SurfaceId { PLATE = 0, LEFT = 1, RIGHT = 2, WHEEL = 3, END_LO = 4, END_HI = 5, NSURF_2D = 4, NSURF = 6 };
+inline int surface_count(int dim) { return dim == 3 ? NSURF : NSURF_2D; }
 const char* surface_name(int s);  // "the bottom plate", ...
 // Add one contact's reaction: f = the force on the particle, kmax = max(kn, kt) of the
 // contact (the servo's K_c bounds the wheel's vertical stiffness by it).
@@ -105,6 +128,9 @@ enum Output {
   PLATE_FY, PASSES, CYCLES, LOAD_TIME, LOAD_NOW, WHEEL_Y, WHEEL_V, WALLS_FY, WHEEL_FX,
   PLATE_N, WALLS_N, PHASE, TEST_TIME, OUTLINE_LEFT, OUTLINE_RIGHT,
   PLATE_Y, PLATE_XLO, PLATE_XHI, WALL_XLO, WALL_XHI, WHEEL_XLO, WHEEL_XHI, WHEEL_H, CONFINED,
+  // 3D (0 in 2D)
+  WHEEL_Z, WHEEL_VZ, WHEEL_OMEGA, RUT_MID, MID_PASSES, WHEEL_FZ, END_LO_FZ, END_HI_FZ, PATCH_AREA,
+  PATCH_PRESSURE, WHEEL_R,
   NOUT
 };
 struct OutputName {
@@ -143,20 +169,43 @@ class WheelTrack {
   double gauge_ref[2] = {0.0, 0.0};      // the sample's outline at the gauge height then
   double load_now = 0.0;
   Reactions reactions;
+  // 3D: the wheel's axis along the travel (z), its velocity and spin (rolling without slip);
+  // the loading time of the full-load event (the stroke starts then, from its low end);
+  // the middle station's crossings: their count and the wheel's bottom at the first and
+  // the latest (the device's rut depth)
+  double wheel_z = 0.0, wheel_vz = 0.0, t_full = 0.0, wheel_z_last = 0.0;
+  double mid_passes = 0.0, y_mid_first = 0.0, y_mid_last = 0.0;
+
+  int dim() const { return settings.dim; }
+  int nsurf() const { return surface_count(settings.dim); }
+  // the slab factor of the servo's target and the force outputs: 2D the thickness t (a
+  // load and forces per unit thickness); 3D with a pressure the contact patch's area
+  // (a target p A, forces in N), with a force load 1
+  double load_scale() const;
+  double force_scale() const { return settings.dim == 3 ? 1.0 : settings.thickness; }
+  // 3D: the wheel's axis height and the stroke's position, velocity at loading time t
+  double axis_y() const { return wheel_y + geometry.wheel_r; }
+  void stroke(double t, double& z, double& vz) const;
+  double patch_area() const;
+  // equivalent passes: 2D the load program's; 3D two per cycle of the stroke since the event
+  double passes() const;
 
   void set_geometry(const RigGeometry& g, double wheel_bottom);
   // the surfaces at the wheel's current position and velocity (2D boxes)
   const std::vector<std::unique_ptr<Surface>>& surfaces() const { return surfaces_; }
-  bool active(int s) const { return s != LEFT && s != RIGHT ? true : settings.confined; }
-  // The early-out for the many particles far from every surface: true if the disk (p, R)
-  // is further than R from every active surface's bounding box (2D; set by place_wheel).
+  // the side walls (x) only when confined; 3D: the end walls (z) always (the mould's ends)
+  bool active(int s) const { return s != LEFT && s != RIGHT ? s < nsurf() : settings.confined; }
+  // The early-out for the many particles far from every surface: true if the particle
+  // (p, R) is further than R from every active surface's bounding box (set by place_wheel).
   bool clear(const double p[3], double R) const {
     // most particles: inside the free box between the plate, the walls and the wheel's
-    // bottom (4 comparisons), clear of every surface
-    if (p[1] - free_lo_[1] >= R && free_hi_[1] - p[1] >= R && p[0] - free_lo_[0] >= R && free_hi_[0] - p[0] >= R)
+    // bottom (4 comparisons; 3D: 6), clear of every surface
+    if (p[1] - free_lo_[1] >= R && free_hi_[1] - p[1] >= R && p[0] - free_lo_[0] >= R && free_hi_[0] - p[0] >= R &&
+        (settings.dim == 2 || (p[2] - free_lo_[2] >= R && free_hi_[2] - p[2] >= R)))
       return true;
+    if (settings.dim == 3) return clear_3d(p, R);
     bool c = true;
-    for (int s = 0; s < NSURF; ++s)
+    for (int s = 0; s < NSURF_2D; ++s)
       c = c && (p[0] - box_hi_[s][0] >= R || box_lo_[s][0] - p[0] >= R || p[1] - box_hi_[s][1] >= R ||
                 box_lo_[s][1] - p[1] >= R);
     return c;
@@ -185,7 +234,10 @@ class WheelTrack {
  private:
   std::vector<std::unique_ptr<Surface>> surfaces_;
   double box_lo_[NSURF][3] = {}, box_hi_[NSURF][3] = {};  // an inactive surface's box is empty
-  double free_lo_[2] = {}, free_hi_[2] = {};  // x: the walls (+-inf unconfined), y: the plate, the wheel's bottom
+  // x: the walls (+-inf unconfined), y: the plate, the wheel's bottom; z (3D): the end walls
+  double free_lo_[3] = {}, free_hi_[3] = {};
+  bool clear_3d(const double p[3], double R) const;
+  void place_surfaces_3d();
 };
 
 }  // namespace rig

@@ -186,8 +186,8 @@ deck_error(wheel.error.wall_overlap in.wheel_error "ERROR: Fix wheel/track: the 
 deck_error(wheel.error.no_file in.wheel_error "ERROR: Fix wheel/track: cannot open parameter file no_such_file.vepd" ${WHEEL_ERR} -var case 6)
 deck_error(wheel.error.material in.wheel_error "ERROR: Fix wheel/track: material 'sand' \\(atom type 1\\) is not in .*AC10.vepd \\(it has: aggregate mastic\\)" ${WHEEL_ERR} -var case 7)
 deck_error(wheel.error.no_wall_block in.wheel_error "ERROR: Fix wheel/track: .*ep_only.vepd has no 'wall mastic' block \\(atom type 1\\)" ${WHEEL_ERR} -var case 8)
-deck_error(wheel.error.3d in.wheel_error "ERROR: Fix wheel/track: 3D is not supported yet" ${WHEEL_ERR} -var case 9)
-deck_error(wheel.error.keyword in.wheel_error "ERROR: Illegal fix wheel/track keyword 'wheel/radius'" ${WHEEL_ERR} -var case 10)
+deck_error(wheel.error.3d in.wheel_error "ERROR: Fix wheel/track: wheel/height is the 2D rig's rectangle; the 3D wheel is a cylinder: give wheel/radius" ${WHEEL_ERR} -var case 9)
+deck_error(wheel.error.keyword in.wheel_error "ERROR: Fix wheel/track: wheel/radius is a keyword of the 3D rig \\(the rolling wheel\\); the 2D rig's wheel is a rectangle" ${WHEEL_ERR} -var case 10)
 deck_error(wheel.error.mode in.wheel_error "ERROR: Fix wheel/track: mode must be confined or unconfined, not 'semi'" ${WHEEL_ERR} -var case 11)
 deck_error(wheel.error.materials in.wheel_error "ERROR: Illegal fix wheel/track command: got 1 material name\\(s\\), expected .*for each of the 2 atom types" ${WHEEL_ERR} -var case 12)
 deck_error(wheel.error.atom_style in.wheel_error "ERROR: Fix wheel/track requires atom_style sphere" ${WHEEL_ERR} -var case 13)
@@ -219,6 +219,9 @@ deck_check(scene.unconfined check_scenes.py unconfined mpi scene)
 foreach(case resume dtfrac defaults stop_rut lost frames gravity)
   deck_check(scene.${case} check_scenes.py ${case} scene)
 endforeach()
+
+# --- the 3D rig (issue 19): the rolling wheel on a small slab of spheres, serial and 2 ranks
+deck_check(wheel3d.rolls check_wheel3d.py rolls mpi scene)
 
 # --- stability on stiff and extreme scenes (tools/stability_suite.py) ------------------
 deck_check(stability.suite check_stability.py suite stability)

@@ -24,6 +24,32 @@ Box box2d(double x0, double x1, double y0, double y1) {
   return Box(2, lo, hi);
 }
 
+// Random particles in the box [lo, hi] (z = lo[2] if lo[2] == hi[2]): the rig's early-out
+// (clear) never skips one that touches an active surface; enough touch and are skipped.
+void expect_clear_never_skips(const WheelTrack& r, const double lo[3], const double hi[3], unsigned seed,
+                              int min_touching, int min_skipped) {
+  int touching = 0, skipped = 0;
+  auto uni = [&seed](double a, double b) {
+    seed = seed * 1664525u + 1013904223u;
+    return a + (b - a) * (seed >> 8) / double(1u << 24);
+  };
+  for (int n = 0; n < 200000; ++n) {
+    const double p[3] = {uni(lo[0], hi[0]), uni(lo[1], hi[1]), lo[2] == hi[2] ? lo[2] : uni(lo[2], hi[2])};
+    const double R = uni(0.001, 0.006);
+    bool contact = false;
+    SurfaceContact sc;
+    for (int s = 0; s < NSURF; ++s) contact = contact || (r.active(s) && r.surfaces()[s]->contact(p, R, sc));
+    touching += contact;
+    if (r.clear(p, R)) {
+      ++skipped;
+      ASSERT_FALSE(contact) << "confined " << r.settings.confined << " p = " << p[0] << " " << p[1] << " " << p[2]
+                            << " R = " << R;
+    }
+  }
+  EXPECT_GT(touching, min_touching);
+  EXPECT_GT(skipped, min_skipped);
+}
+
 TEST(Surface, BoxFaceCornerAndInside) {
   const Box b = box2d(-1.0, 1.0, 0.0, 0.5);
   SurfaceContact c;
@@ -337,8 +363,9 @@ std::vector<std::string> words(const std::string& s) {
   return w;
 }
 
-std::string parse_error(const std::string& args) {
+std::string parse_error(const std::string& args, int dim = 2, RigSettings* out = nullptr) {
   RigSettings s;
+  s.dim = dim;
   const Keywords k = wheel_track_keywords(s);
   try {
     k.parse(words(args), 0);
@@ -346,6 +373,7 @@ std::string parse_error(const std::string& args) {
   } catch (KeywordError& e) {
     return e.what();
   }
+  if (out) *out = s;
   return "";
 }
 
@@ -369,7 +397,7 @@ TEST(Keywords, TheWheelTrackTable) {
   EXPECT_TRUE(s.user_thickness);
   EXPECT_TRUE(s.any_geometry());
   EXPECT_TRUE(k.has("wheel/width"));
-  EXPECT_FALSE(k.has("wheel/radius"));
+  EXPECT_TRUE(k.has("wheel/radius"));
 }
 
 TEST(Keywords, ErrorsSayWhatIsWrong) {
@@ -382,9 +410,158 @@ TEST(Keywords, ErrorsSayWhatIsWrong) {
             "Fix wheel/track: pulse haversine needs loading cyclic (a static load has no pulses)");
   EXPECT_NE(parse_error("loading cyclic pass 2").find("pass = 2 s must be shorter than the pass period"),
             std::string::npos);
-  const std::string unknown = parse_error("wheel/radius 0.1");
-  EXPECT_EQ(unknown.rfind("Illegal fix wheel/track keyword 'wheel/radius' (keywords: mode sample", 0), 0u);
+  const std::string unknown = parse_error("wheel/diameter 0.2");
+  EXPECT_EQ(unknown.rfind("Illegal fix wheel/track keyword 'wheel/diameter' (keywords: mode sample", 0), 0u);
   EXPECT_EQ(parse_error("mode confined"), "");
+  // the 3D rig's keywords in 2D
+  EXPECT_EQ(parse_error("wheel/radius 0.1").rfind("Fix wheel/track: wheel/radius is a keyword of the 3D rig", 0), 0u);
+  EXPECT_EQ(parse_error("travel 0.04").rfind("Fix wheel/track: travel is a keyword of the 3D rig", 0), 0u);
+}
+
+std::string parse_error_3d(const std::string& args, RigSettings* out = nullptr) { return parse_error(args, 3, out); }
+
+// The 3D rig's keywords: a pressure by default (the program's load is that pressure),
+// or a force; the 2D rig's rectangle, slab and pulses refused.
+TEST(Keywords, TheThreeDimensionalRig) {
+  RigSettings s;
+  EXPECT_EQ(parse_error_3d("mode unconfined travel 0.04 wheel/radius 0.1 wheel/width 0.02", &s), "");
+  EXPECT_DOUBLE_EQ(s.pressure, 14000.0);
+  EXPECT_DOUBLE_EQ(s.load.load, 14000.0);
+  EXPECT_DOUBLE_EQ(s.wheel_r, 0.1);
+  EXPECT_TRUE(s.travel.set);
+  EXPECT_EQ(parse_error_3d("load 700", &s), "");
+  EXPECT_DOUBLE_EQ(s.pressure, 0.0);
+  EXPECT_DOUBLE_EQ(s.load.load, 700.0);
+  EXPECT_EQ(parse_error_3d("load 0"), "Fix wheel/track: load = 0 must be > 0 (the wheel's force, N)");
+  EXPECT_EQ(parse_error_3d("load 700 pressure 14000").rfind("Fix wheel/track: give either load", 0), 0u);
+  EXPECT_EQ(parse_error_3d("wheel/height 0.05").rfind("Fix wheel/track: wheel/height is the 2D rig's", 0), 0u);
+  EXPECT_EQ(parse_error_3d("thickness 0.05").rfind("Fix wheel/track: thickness is the 2D rig's slab", 0), 0u);
+  EXPECT_EQ(parse_error_3d("loading cyclic").rfind("Fix wheel/track: loading cyclic is the 2D rig's", 0), 0u);
+  EXPECT_EQ(parse_error_3d("travel -1"), "Fix wheel/track: travel = -1 must be >= 0");
+}
+
+RigGeometry layout_3d(WheelTrack& r, double wheel_bottom) {
+  const SampleExtent e{0.0, 0.04, 0.025, 0.0, 0.0, 0.06};
+  const RigGeometry g = lay_out(r.settings, e);
+  r.set_geometry(g, wheel_bottom);
+  return g;
+}
+
+// 3D lay-out: the end walls at the sample's ends, the stroke about the middle; the wheel
+// rolls from the low end once the load is full, passes the middle twice per cycle, and
+// the device's rut depth is the wheel's drop between its passes over the middle.
+TEST(WheelTrack, ThreeDimensionalStrokeAndMiddleStation) {
+  RigSettings st;
+  st.dim = 3;
+  st.wheel_w = 0.02;
+  st.travel = {true, 0.04};
+  st.load.ramp = 0.0;
+  st.load.load = st.pressure;
+  WheelTrack r(st);
+  const RigGeometry g = layout_3d(r, 0.026);
+  EXPECT_DOUBLE_EQ(g.wheel_zmid, 0.03);
+  EXPECT_DOUBLE_EQ(g.travel, 0.04);
+  EXPECT_DOUBLE_EQ(r.wheel_z, 0.01);  // the low end: the load is ramped up there
+  EXPECT_DOUBLE_EQ(r.axis_y(), 0.026 + 0.1015);
+  // the stroke: -A cos(2 pi f t), f = 53 / 120 Hz
+  const double f = 53.0 / 120.0, A = 0.02, dt = 1e-4;
+  r.full = true, r.t_full = 0.5;
+  double z, vz;
+  r.stroke(0.5 + 0.25 / f, z, vz);
+  EXPECT_NEAR(z, 0.03, 1e-15);
+  EXPECT_NEAR(vz, A * 2 * M_PI * f, 1e-12);
+  r.stroke(0.5 + 0.5 / f, z, vz);
+  EXPECT_NEAR(z, 0.05, 1e-15);
+  EXPECT_NEAR(vz, 0.0, 1e-12);
+  // step through two cycles with the wheel sinking: four passes over the middle
+  r.full = false;
+  r.clock.start(0, dt);
+  r.reactions = Reactions();
+  r.after_contacts(0, dt);  // the event at t = 0 (no ramp)
+  EXPECT_TRUE(r.full);
+  const int steps = (int) std::ceil(2.0 / f / dt);
+  for (int n = 1; n <= steps; ++n) {
+    r.move_wheel(dt);
+    r.wheel_y = 0.026 - 1e-6 * n;  // a sinking wheel (the servo is tested in 2D)
+    r.after_contacts(n, dt);
+  }
+  const double none[2] = {0.0, 0.0};
+  EXPECT_EQ(r.output(MID_PASSES, none), 4.0);
+  EXPECT_NEAR(r.output(PASSES, none), 4.0, 2 * 2 * f * dt);
+  EXPECT_NEAR(r.output(RUT_MID, none), 1e-6 * (steps * 7.0 / 8.0 - steps / 8.0), 2e-6);
+  // rolling without slip: the spin of the wheel surface
+  EXPECT_DOUBLE_EQ(r.output(WHEEL_OMEGA, none), r.wheel_vz / 0.1015);
+  EXPECT_DOUBLE_EQ(r.surfaces()[WHEEL]->spin()[0], r.wheel_vz / 0.1015);
+  EXPECT_DOUBLE_EQ(r.surfaces()[WHEEL]->velocity()[2], r.wheel_vz);
+  // a stroke longer than the sample is refused
+  st.travel = {true, 0.06};
+  WheelTrack bad(st);
+  EXPECT_THROW(layout_3d(bad, 0.026), KeywordError);
+}
+
+// 3D: the early-out never skips a sphere that touches an active surface (the cylinder,
+// the plate, the side walls when confined, the end walls), and skips the interior ones.
+TEST(WheelTrack, ThreeDimensionalClearNeverSkipsAContact) {
+  for (bool confined : {true, false}) {
+    RigSettings st;
+    st.dim = 3;
+    st.confined = confined;
+    st.wheel_w = 0.02;
+    st.travel = {true, 0.04};
+    WheelTrack r(st);
+    layout_3d(r, 0.026);
+    EXPECT_EQ(r.nsurf(), 6);
+    EXPECT_EQ(r.active(LEFT), confined);
+    EXPECT_TRUE(r.active(END_LO) && r.active(END_HI));
+    const double mid[3] = {0.02, 0.012, 0.03};
+    EXPECT_TRUE(r.clear(mid, 0.002));
+    const double lo[3] = {-0.005, -0.005, -0.005}, hi[3] = {0.045, 0.035, 0.065};
+    expect_clear_never_skips(r, lo, hi, 4321u, 10000, 20000);
+  }
+}
+
+// 3D: the wheel's start height clears a sphere under its rim exactly.
+TEST(Geometry, ThreeDimensionalWheelClearance) {
+  const double rw = 0.1015, wx0 = 0.01, wx1 = 0.03, wz = 0.02;
+  const double spheres[2][3] = {{0.0305, 0.004, 0.021}, {0.02, 0.004, 0.0235}};  // beside the rim; under the tread
+  for (const auto& q : spheres) {
+    const double p[3] = {q[0], q[1], q[2]}, R = 0.0015;
+    const double bottom = wheel_clearance_3d(p, R, wx0, wx1, rw, wz);
+    Cylinder c(rw, 0.5 * (wx1 - wx0));
+    SurfaceContact sc;
+    const double at[3] = {0.02, bottom + rw, wz}, below[3] = {0.02, bottom + rw - 1e-9, wz};
+    c.move_to(at);
+    EXPECT_FALSE(c.contact(p, R, sc));
+    c.move_to(below);
+    EXPECT_TRUE(c.contact(p, R, sc));
+  }
+  const double far[3] = {0.05, 0.004, 0.02};
+  EXPECT_EQ(wheel_clearance_3d(far, 0.0015, wx0, wx1, rw, wz), -kInf);
+}
+
+// 3D restart: the 2D record and the stroke's state; the outputs come back the same.
+TEST(WheelTrack, ThreeDimensionalRestartRoundTrip) {
+  RigSettings st;
+  st.dim = 3;
+  st.wheel_w = 0.02;
+  st.travel = {true, 0.04};
+  WheelTrack a(st);
+  layout_3d(a, 0.026);
+  a.clock.start(0, 1e-4);
+  a.clock.advance(5000);
+  a.full = true, a.t_full = 0.1, a.mid_passes = 3, a.y_mid_first = 0.0259, a.y_mid_last = 0.0255;
+  a.move_wheel(1e-4);
+  const std::vector<double> rec = a.pack();
+  EXPECT_EQ(rec.size(), 38u);
+  WheelTrack b(st);
+  EXPECT_TRUE(b.unpack(rec.data()));
+  EXPECT_EQ(b.pack(), rec);
+  const double none[2] = {0.0, 0.0};
+  for (int n = 0; n < NOUT; n++) EXPECT_DOUBLE_EQ(b.output(n, none), a.output(n, none)) << output_names()[n].name;
+  EXPECT_NEAR(b.output(RUT_MID, none), 0.0004, 1e-15);
+  // a 2D record in a 3D rig (and back) is refused
+  WheelTrack two;
+  EXPECT_THROW(two.unpack(rec.data()), KeywordError);
 }
 
 TEST(Geometry, DefaultsAndErrors) {
@@ -480,25 +657,8 @@ TEST(WheelTrack, ClearNeverSkipsAContact) {
     r.set_geometry(g, 0.05);
     const double mid[3] = {0.0, 0.025, 0.0};
     EXPECT_TRUE(r.clear(mid, 0.002));
-    int touching = 0, skipped = 0;
-    unsigned seed = 12345u;
-    auto uni = [&seed](double a, double b) {
-      seed = seed * 1664525u + 1013904223u;
-      return a + (b - a) * (seed >> 8) / double(1u << 24);
-    };
-    for (int n = 0; n < 200000; ++n) {
-      const double p[3] = {uni(-0.13, 0.13), uni(-0.005, 0.11), 0.0}, R = uni(0.001, 0.006);
-      bool contact = false;
-      SurfaceContact sc;
-      for (int s = 0; s < NSURF; ++s) contact = contact || (r.active(s) && r.surfaces()[s]->contact(p, R, sc));
-      touching += contact;
-      if (r.clear(p, R)) {
-        ++skipped;
-        ASSERT_FALSE(contact) << "confined " << confined << " p = " << p[0] << " " << p[1] << " R = " << R;
-      }
-    }
-    EXPECT_GT(touching, 1000);
-    EXPECT_GT(skipped, 50000);
+    const double lo[3] = {-0.13, -0.005, 0.0}, hi[3] = {0.13, 0.11, 0.0};
+    expect_clear_never_skips(r, lo, hi, 12345u, 1000, 50000);
   }
 }
 
@@ -508,8 +668,8 @@ TEST(WheelTrack, LocalReductions) {
   double* x[4] = {xy[0], xy[1], xy[2], xy[3]};
   const double R[4] = {0.001, 0.002, 0.003, 0.0015};
   const int mask[4] = {1, 1, 2, 1};  // the third is not in the group
-  const LocalParticles p{4, x, R, mask, 1};
-  double lo[4], count;
+  const LocalParticles p{4, 2, x, R, mask, 1};
+  double lo[6], count;
   local_extent(p, lo, count);
   EXPECT_EQ(count, 3.0);
   EXPECT_DOUBLE_EQ(lo[0], -0.001);            // min(x - R)

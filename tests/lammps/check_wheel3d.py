@@ -1,0 +1,121 @@
+"""The 3D wheel-tracking rig (issue 19; examples/demo_3d/in.demo_3d) on a small generated
+slab of spheres, serial and with mpirun -np 2.  The wheel must follow its stroke
+z(t) = z_mid - A cos(2 pi f (t - t_full)) from the low end once the load is full, roll
+without slip (omega = v_z / R), count its passes over the middle station, carry the mean
+pressure on its measured contact patch, and 2 ranks must give the same history."""
+
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import asphalt_io
+import lmptest
+
+ROOT = os.path.abspath(os.path.join(lmptest.HERE, "..", ".."))
+W, H, D = 0.02, 0.015, 0.02          # x across, y up, z along the travel
+TRAVEL, WIDTH, RADIUS, CPM = 0.008, 0.01, 0.1015, 1200.0   # a fast stroke: several passes in 0.1 s
+PRESSURE = 14000.0
+
+
+def make_slab(args, work):
+    slab = os.path.join(work, "slab.data")
+    lmp = lmptest.shlex.split(args.lmp)[0]
+    subprocess.run([sys.executable, os.path.join(ROOT, "tools", "make_sample.py"), "--dim", "3", "--width", str(W),
+                    "--height", str(H), "--depth", str(D), "--porosity", "0.35", "--seed", "1", "--out", slab,
+                    "--quiet", "--lmp", lmp], check=True, capture_output=True)
+    return slab
+
+
+def run_demo(args, work, np, slab, prefix, extra=()):
+    cmd = [] if np == 1 else lmptest.mpi_prefix(args.mpiexec, np)
+    cmd += [*lmptest.shlex.split(args.lmp), "-in", "in.demo_3d", "-var", "sample", slab, "-var", "time", "0.1",
+            "-var", "travel", str(TRAVEL), "-var", "width", str(WIDTH), "-var", "cpm", str(CPM),
+            "-var", "every", "100", "-var", "prefix", os.path.join(work, prefix),
+            "-log", os.path.join(work, prefix + ".log"), "-screen", "none", "-nocite", *extra]
+    r = subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", "demo_3d"), capture_output=True, text=True,
+                       timeout=900)
+    if r.returncode != 0:
+        sys.stdout.write(r.stdout[-3000:] + r.stderr[-3000:])
+        raise SystemExit(f"FAILED: {' '.join(cmd)}")
+    with open(os.path.join(work, prefix + ".log")) as f:
+        log = f.read()
+    return asphalt_io.read_table(os.path.join(work, prefix + ".rut3d.dat"), arrays=False), log
+
+
+def rolls(args, c):
+    work = tempfile.mkdtemp(prefix="asphalt-wheel3d-")
+    slab = make_slab(args, work)
+    s, log = run_demo(args, work, 1, slab, "serial")
+    m = re.search(r"full load: the wheel carries .* \(loading time (\S+) s\)", log)
+    c.true("the full-load event is reported", m is not None)
+    t_full = float(m.group(1)) if m else 0.0
+    zmid, A, f = 0.5 * D, 0.5 * TRAVEL, CPM / 60.0
+    n = len(s["step"])
+    c.true(f"rows written ({n})", n >= 20)
+    worst_z = worst_v = worst_w = 0.0
+    crossings = 0
+    prev = None
+    for i in range(n):
+        t = s["t"][i]
+        if t <= t_full:
+            zf, vf = zmid - A, 0.0
+        else:
+            ph = 2 * math.pi * f * (t - t_full)
+            zf, vf = zmid - A * math.cos(ph), A * 2 * math.pi * f * math.sin(ph)
+        worst_z = max(worst_z, abs(s["wheel_z"][i] - zf))
+        worst_v = max(worst_v, abs(s["wheel_vz"][i] - vf))
+        worst_w = max(worst_w, abs(s["wheel_omega"][i] - s["wheel_vz"][i] / RADIUS))
+    # (the loading time is printed to 15 digits; the event's to 6)
+    c.true(f"the stroke: wheel_z = z_mid - A cos(2 pi f (t - t_full)) ({worst_z:.2e} m)", worst_z < 1e-6 * A / 1e-3)
+    c.true(f"its velocity ({worst_v:.2e} m/s)", worst_v < 2e-3 * A * 2 * math.pi * f)
+    c.true(f"rolling without slip: omega = v_z / R ({worst_w:.2e} rad/s)", worst_w <= 1e-12 * max(
+        abs(w) for w in s["wheel_omega"]))
+    c.close("passes over the middle station = the stroke's crossings", s["mid_passes"][-1],
+            math.floor((s["t"][-1] - t_full) * 2 * f + 0.5), atol=0)
+    c.close("passes = 2 f (t - t_full)", s["passes"][-1], 2 * f * (s["t"][-1] - t_full), rtol=1e-5)
+    late = [i for i in range(n) if s["t"][i] > t_full + 0.02]
+    pr = [s["patch_pressure"][i] for i in late]
+    mean = sum(pr) / len(pr)
+    # (the patch changes by whole spheres as the wheel rolls on: the servo follows it)
+    c.close("the wheel carries the mean pressure on its patch, on average", mean, PRESSURE, rtol=0.03)
+    c.true(f"... and at every row within 15 % ({min(pr):.0f}-{max(pr):.0f} Pa)",
+           all(abs(p - PRESSURE) < 0.15 * PRESSURE for p in pr))
+    c.true("force = pressure x patch area (to the printed digits)",
+           all(abs(s["wheel_force"][i] - s["patch_pressure"][i] * s["patch_area"][i]) <= 1e-5 * s["wheel_force"][i]
+               for i in late))
+    c.true(f"the patch is within the wheel's width ({max(s['patch_area']):.3g} m^2)",
+           0 < max(s["patch_area"]) <= WIDTH * D)
+    c.true("the rut grows", s["rut_contact"][-1] > 0)
+    c.true("confined: the side walls push back", s["wall_left"][-1] < 0 < s["wall_right"][-1])
+    c.true("the end walls hold the slab", s["end_lo"][-1] < 0 < s["end_hi"][-1])
+    c.true(f"bonds ({s['intact'][0]:.0f} at first, {s['broken'][-1]:.0f} broken)", s["intact"][0] > 1000)
+    # 2 ranks: the same history.  The ranks sum the forces in another order: the rows agree
+    # to every printed digit over the first 1000 steps, then the round-off is amplified as
+    # contacts switch under the rolling wheel (measured: 6e-8 relative at 1200 steps, 1e-5
+    # at 2400)
+    p, _ = run_demo(args, work, 2, slab, "np2")
+    c.true(f"2 ranks: the same rows ({len(p['step'])})", p["step"] == s["step"])
+    early = [i for i in range(n) if s["step"][i] < 1000]
+    for col in ("rut_contact", "wheel_force", "patch_area", "wheel_z"):
+        c.true(f"2 ranks: {col} identical over the first 1000 steps",
+               all(s[col][i] == p[col][i] for i in early) and len(early) >= 5)
+    for col, tol in (("rut_contact", 1e-4), ("wheel_force", 1e-4), ("wheel_z", 1e-12), ("mid_passes", 0)):
+        scale = max(abs(x) for x in s[col]) or 1.0
+        worst = max(abs(a - b) for a, b in zip(s[col], p[col]))
+        c.true(f"2 ranks: {col} ({worst:.3g} of {scale:.3g}, tolerance {tol:g} relative)", worst <= tol * scale)
+    c.true("2 ranks: the same bond counts", s["intact"] == p["intact"] and s["broken"] == p["broken"])
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {"rolls": rolls}
+
+if __name__ == "__main__":
+    args = lmptest.parse_args()
+    c = lmptest.Checker(f"wheel3d.{args.case}")
+    CASES[args.case](args, c)
+    c.finish()
