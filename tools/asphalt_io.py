@@ -8,7 +8,7 @@
   last_frame(path, arrays=True)            its last frame (the only one of write_dump)
   thermo_rows(text)                        the thermo rows of a LAMMPS log or screen output
   read_data(path)                          a LAMMPS data file's box and Atoms rows (samples)
-  RUT_COLUMNS, RIG_COLUMNS                 the columns of PREFIX.rut.dat and PREFIX.rig.dat
+  RUT_COLUMNS, RIG_COLUMNS, RIG3D_COLUMNS  the columns of PREFIX.rut.dat, PREFIX.rig.dat, PREFIX.rig3d.dat
                                            (examples/common/wheel_tracking.in)
   InputError                               a file that is missing or not what it should
                                            be; the message names the file and the place
@@ -41,6 +41,9 @@ RUT_COLUMNS = ("step t passes cycles rut_full rut_contact wheel_force wheel_cont
                "am_intact am_broken nonconverged cpu disks").split()
 RIG_COLUMNS = ("step time wheel_y wheel_xlo wheel_xhi wheel_height plate_y plate_xlo plate_xhi wall_left_x "
                "wall_right_x confined wheel_force wall_left wall_right plate rut_full rut_contact").split()
+# PREFIX.rig3d.dat of the 3D decks (examples/common/wheel_tracking_3d.in)
+RIG3D_COLUMNS = ("step time wheel_xlo wheel_xhi wheel_y wheel_z wheel_radius wheel_omega plate_y confined "
+                 "wall_left_x wall_right_x wheel_force").split()
 
 
 class InputError(ValueError):
@@ -75,6 +78,17 @@ class Table(dict):
     def rows(self):
         """The rows as dicts name -> value."""
         return [dict(zip(self.names, vals)) for vals in zip(*(self[n] for n in self.names))]
+
+
+def read_run_table(path, need, tool):
+    """A deck's table (PREFIX.rut.dat, PREFIX.rut3d.dat) for a plotting tool: exits with
+    '<tool>: ... not found (run the deck first)' or '... has no rows yet'."""
+    if not os.path.exists(path):
+        sys.exit(f"{tool}: {path} not found (run the deck first)")
+    d = read_table(path, need=need)
+    if not len(d["t"]):
+        sys.exit(f"{tool}: {path} has no rows yet")
+    return d
 
 
 def read_table(path, need=(), arrays=True):
@@ -119,9 +133,10 @@ def read_table(path, need=(), arrays=True):
     return Table(path, names, columns)
 
 
-def read_rig(path):
-    """The rows of PREFIX.rig.dat (dicts name -> value) by step."""
-    return {int(r["step"]): r for r in read_table(path, need=RIG_COLUMNS, arrays=False).rows()}
+def read_rig(path, three=False):
+    """The rows of PREFIX.rig.dat (3D: PREFIX.rig3d.dat; dicts name -> value) by step."""
+    need = RIG3D_COLUMNS if three else RIG_COLUMNS
+    return {int(r["step"]): r for r in read_table(path, need=need, arrays=False).rows()}
 
 
 class Frame(namedtuple("Frame", "step time columns rows")):

@@ -15,7 +15,11 @@ with -var dump N.  Writes into DIR (default PREFIX_vtk/), per frame:
                         arrays id_i, id_j, category, bonded, normal_force, shear_force,
                         damage_ve, damage_ep (, plastic_normal, plastic_shear)
   rig_<step>.vtp        the plate, the lateral walls (confined) and the wheel as
-                        rectangles, cell arrays surface and force
+                        rectangles, cell arrays surface and force; 3D (PREFIX.rig3d.dat
+                        of examples/common/wheel_tracking_3d.in): the plate and the side
+                        walls as rectangles under and beside the slab, the wheel as a
+                        cylinder of 48 facets whose alternate stripes turn with it (cell
+                        array stripe), rolling without slip (angle z / R)
 and the time series particles.pvd, bonds.pvd, rig.pvd (open these in ParaView).
 Arrays are text by default (every double as Python's repr: exact), base64-encoded binary
 with --binary (exact too; larger for these dumps, faster to parse).
@@ -35,7 +39,7 @@ ATOM_NAMES = {
     "v_damage_ve": "damage_ve", "v_damage_ep": "damage_ep",
     "c_va[1]": "bonds_intact", "c_va[2]": "bonds_broken", "c_va[3]": "damage_ve", "c_va[4]": "damage_ep",
 }
-INT_ARRAYS = {"id", "type", "bonds_intact", "bonds_broken", "id_i", "id_j", "category", "bonded", "surface"}
+INT_ARRAYS = {"id", "type", "bonds_intact", "bonds_broken", "id_i", "id_j", "category", "bonded", "surface", "stripe"}
 # compute vepd/local columns, in order
 BOND_NAMES = ["id_i", "id_j", "category", "bonded", "normal_force", "shear_force",
               "damage_ve", "damage_ep", "plastic_normal", "plastic_shear"]
@@ -128,6 +132,40 @@ def write_pvd(path, entries):
         f.write("</Collection>\n</VTKFile>\n")
 
 
+WHEEL_FACETS = 48
+
+
+def rig3d_geometry(row, box):
+    """3D: the plate (a rectangle at plate_y under the slab), the side walls (confined:
+    rectangles at their x beside the slab) and the wheel (a cylinder along x, 48 side
+    facets and two caps); box = the slab's (xlo, xhi, zlo, zhi, top) from the frame."""
+    xlo, xhi, zlo, zhi, top = box
+    py = row["plate_y"]
+    pts, polys, surf, force, stripe = [], [], [], [], []
+
+    def poly(corners, s, f, st=0):
+        polys.append(list(range(len(pts), len(pts) + len(corners))))
+        pts.extend(corners)
+        surf.append(s), force.append(f), stripe.append(st)
+    poly([(xlo, py, zlo), (xhi, py, zlo), (xhi, py, zhi), (xlo, py, zhi)], 0, 0.0)
+    if row["confined"] == 1:
+        for s, x in ((1, row["wall_left_x"]), (2, row["wall_right_x"])):
+            poly([(x, py, zlo), (x, py, zhi), (x, top, zhi), (x, top, zlo)], s, 0.0)
+    R, cy, cz = row["wheel_radius"], row["wheel_y"] + row["wheel_radius"], row["wheel_z"]
+    x0, x1 = row["wheel_xlo"], row["wheel_xhi"]
+    turn = cz / R                                  # rolling without slip: the angle is z / R
+    ang = [turn + 2 * np.pi * k / WHEEL_FACETS for k in range(WHEEL_FACETS + 1)]
+    ring = [(cy - R * np.cos(a), cz + R * np.sin(a)) for a in ang]
+    for k in range(WHEEL_FACETS):
+        (y0, z0), (y1, z1) = ring[k], ring[k + 1]
+        poly([(x0, y0, z0), (x1, y0, z0), (x1, y1, z1), (x0, y1, z1)], 3, row["wheel_force"], k % 2)
+    for x in (x0, x1):
+        poly([(x, y, z) for y, z in ring[:-1]], 3, row["wheel_force"])
+    offsets = np.cumsum([len(p) for p in polys])
+    return (np.array(pts), np.concatenate([np.array(p) for p in polys]), offsets, np.array(surf),
+            np.array(force), np.array(stripe))
+
+
 def rig_geometry(row, top, thick):
     """Rectangles (x0, x1, y0, y1) of the plate, the walls (confined) and the wheel, with
     their surface number and the fix's force (N/m)."""
@@ -193,8 +231,8 @@ def convert(a):
         raise InputError(f"{a.atoms}: no such file (run the deck with -var dump N)")
     atoms = read_dump(a.atoms)
     bonds = BondFrames(a.bonds) if a.bonds else None
-    rig = read_rig(a.rig) if a.rig else None
-    top = max(r["wheel_y"] + r["wheel_height"] for r in rig.values()) if rig else None
+    rig = read_rig(a.rig, a.three) if a.rig else None
+    top = max(r["wheel_y"] + r["wheel_height"] for r in rig.values()) if rig and not a.three else None
     os.makedirs(a.out, exist_ok=True)
     series = {"particles": [], "bonds": [], "rig": []}
     ref, note = None, None
@@ -226,6 +264,14 @@ def convert(a):
             if step not in rig:
                 raise InputError(f"{a.rig}: no row for step {step} (the atoms dump has a frame there)")
             row = rig[step]
+            if a.three:
+                r = arrays["radius"]
+                box = ((points[:, 0] - r).min(), (points[:, 0] + r).max(), (points[:, 2] - r).min(),
+                       (points[:, 2] + r).max(), (points[:, 1] + r).max())
+                pts, conn, offs, surf, force, stripe = rig3d_geometry(row, box)
+                write("rig", step, time, pts, cell_data={"surface": surf, "force": force, "stripe": stripe},
+                      field_data=dict(field, wheel_z=[row["wheel_z"]]), polys=(conn, offs))
+                continue
             pts, conn, offs, surf, force = rig_geometry(row, top, a.rig_thickness)
             extra = {k: [row[k]] for k in ("rut_full", "rut_contact") if k in row}
             write("rig", step, time, pts, cell_data={"surface": surf, "force": force},
@@ -243,7 +289,7 @@ def main(argv=None):
     p.add_argument("prefix", help="the run's prefix (-var prefix): reads PREFIX.atoms.dump, ...")
     p.add_argument("--atoms", help="atoms dump (default PREFIX.atoms.dump)")
     p.add_argument("--bonds", help="bonds dump (default PREFIX.bonds.dump if it exists)")
-    p.add_argument("--rig", help="rig file (default PREFIX.rig.dat if it exists)")
+    p.add_argument("--rig", help="rig file (default PREFIX.rig.dat, or the 3D decks' PREFIX.rig3d.dat, if it exists)")
     p.add_argument("--no-bonds", action="store_true", help="do not convert the bonds")
     p.add_argument("--no-rig", action="store_true", help="do not draw the rig")
     p.add_argument("--out", help="output folder (default PREFIX_vtk)")
@@ -264,6 +310,9 @@ def main(argv=None):
         a.rig = None
     elif a.rig is None and os.path.isfile(a.prefix + ".rig.dat"):
         a.rig = a.prefix + ".rig.dat"
+    elif a.rig is None and os.path.isfile(a.prefix + ".rig3d.dat"):
+        a.rig = a.prefix + ".rig3d.dat"
+    a.three = bool(a.rig) and a.rig.endswith(".rig3d.dat")
     a.ascii = not a.binary
     a.out = a.out or a.prefix + "_vtk"
     series, note = convert(a)

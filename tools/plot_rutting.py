@@ -9,7 +9,6 @@ reads PREFIX.rut.dat (written by examples/common/wheel_tracking.in) and writes P
 
 import argparse
 import os
-import sys
 
 import numpy as np
 
@@ -24,12 +23,7 @@ def main(argv=None):
     p.add_argument("prefix")
     p.add_argument("--title", default="")
     a = p.parse_args(argv)
-    path = a.prefix + ".rut.dat"
-    if not os.path.exists(path):
-        sys.exit(f"plot_rutting.py: {path} not found (run the deck first)")
-    d = asphalt_io.read_table(path, need=NEED)
-    if not len(d["t"]):
-        sys.exit(f"plot_rutting.py: {path} has no rows yet")
+    d = asphalt_io.read_run_table(a.prefix + ".rut.dat", NEED, "plot_rutting.py")
     plt = asphalt_io.pyplot()
 
     t, rut = d["t"], 1e3 * d["rut_contact"]

@@ -10,12 +10,17 @@ connections makes ParaView abort now and then: docs/viewers.md, X connections):
       [--size 1600 800] [--range MIN MAX]
 
 DIR is dump2vtk.py's output folder (particles.pvd, bonds.pvd, rig.pvd).  --color: any
-point array of particles_*.vtp; those below get a label and a unit (docs/viewers.md)."""
+point array of particles_*.vtp; those below get a label and a unit (docs/viewers.md).
+A 3D run (the particles spread in z) is drawn in perspective from above the slab's
+corner: the spheres shaded, the plate, the side walls and the wheel in grey, the wheel's
+stripes (which turn with it) in two greys."""
 
 import argparse
 import os
 import sys
 import xml.etree.ElementTree as ET
+
+import numpy as np
 
 # point array -> (colour-bar title, factor from the file's SI value, component)
 LABELS = {
@@ -87,9 +92,12 @@ def main():
         name = a.color + "_shown"
         source = pv.Calculator(Input=disks, AttributeType="Point Data", ResultArrayName=name,
                                Function=f"{factor!r}*{expr}")
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    xyz = vtk_to_numpy(data.GetPoints().GetData())
+    three = float(xyz[:, 2].max() - xyz[:, 2].min()) > 0.0
     rep = pv.Show(source, view)
     rep.SetRepresentationType("Point Gaussian")
-    rep.ShaderPreset = "Plain circle"
+    rep.ShaderPreset = "Sphere" if three else "Plain circle"
     rep.ScaleByArray = 1
     rep.SetScaleArray = ["POINTS", "radius"]
     rep.UseScaleFunction = 0
@@ -127,6 +135,12 @@ def main():
         rrep = pv.Show(rig, view)
         rrep.ColorArrayName = ["POINTS", ""]
         rrep.AmbientColor = rrep.DiffuseColor = [0.6, 0.6, 0.6]
+        if three and sm.Fetch(rig).GetCellData().GetArray("stripe") is not None:
+            pv.ColorBy(rrep, ("CELLS", "stripe"))
+            slut = pv.GetColorTransferFunction("stripe")
+            slut.RGBPoints = [0.0, 0.55, 0.55, 0.55, 1.0, 0.8, 0.8, 0.8]
+            rrep.SetScalarBarVisibility(view, False)
+            rrep.Opacity = 0.45
         field = sm.Fetch(rig).GetFieldData().GetArray("rut_contact")
         rut = field.GetValue(0) if field is not None else None
 
@@ -135,10 +149,23 @@ def main():
     trep = pv.Show(text, view)
     trep.Color, trep.FontSize, trep.WindowLocation = [0, 0, 0], round(1.1 * font), "Upper Center"
 
-    # frame the sample (the rig is much larger: a plate 3 sample widths wide, a 50 mm wheel)
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    xy = vtk_to_numpy(data.GetPoints().GetData())[:, :2]
     r = vtk_to_numpy(data.GetPointData().GetArray("radius"))
+    if three:  # perspective, from above the slab's corner (x across, y up, z along the travel)
+        lo, hi = (xyz - r[:, None]).min(axis=0), (xyz + r[:, None]).max(axis=0)
+        centre = 0.5 * (lo + hi)
+        size = float(np.linalg.norm(hi - lo))
+        pv.Render(view)
+        view.CameraParallelProjection = 0
+        view.CameraFocalPoint = list(centre)
+        view.CameraPosition = list(centre + size * np.array([1.6, 1.2, 1.3]))
+        view.CameraViewUp = [0, 1, 0]
+        view.CameraViewAngle = 30
+        png = a.png or os.path.join(a.dir, a.color + ".png")
+        pv.SaveScreenshot(png, view, ImageResolution=a.size, TransparentBackground=0)
+        print(f"render_paraview.py: {png} ({a.color}, t = {time:.6g} s, 3D)")
+        return
+    # frame the sample (the rig is much larger: a plate 3 sample widths wide, a 50 mm wheel)
+    xy = xyz[:, :2]
     pad = 0.003  # m: the walls and the plate (2 mm thick by default) stay in the picture
     x0, x1 = (xy[:, 0] - r).min() - pad, (xy[:, 0] + r).max() + pad
     y0, y1 = (xy[:, 1] - r).min() - pad, (xy[:, 1] + r).max() + pad

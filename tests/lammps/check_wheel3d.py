@@ -1,4 +1,4 @@
-"""The 3D wheel-tracking rig (issue 19; examples/demo_3d/in.demo_3d) on a small generated
+"""The 3D wheel-tracking rig (issue 19; examples/confined_3d/in.confined_3d) on a small generated
 slab of spheres, serial and with mpirun -np 2.  The wheel must follow its stroke
 z(t) = z_mid - A cos(2 pi f (t - t_full)) from the low end once the load is full, roll
 without slip (omega = v_z / R), count its passes over the middle station, carry the mean
@@ -30,13 +30,13 @@ def make_slab(args, work):
     return slab
 
 
-def run_demo(args, work, np, slab, prefix, extra=()):
+def run_demo(args, work, np, slab, prefix, extra=(), scene="confined_3d"):
     cmd = [] if np == 1 else lmptest.mpi_prefix(args.mpiexec, np)
-    cmd += [*lmptest.shlex.split(args.lmp), "-in", "in.demo_3d", "-var", "sample", slab, "-var", "time", "0.1",
+    cmd += [*lmptest.shlex.split(args.lmp), "-in", f"in.{scene}", "-var", "sample", slab, "-var", "time", "0.1",
             "-var", "travel", str(TRAVEL), "-var", "width", str(WIDTH), "-var", "cpm", str(CPM),
             "-var", "every", "100", "-var", "prefix", os.path.join(work, prefix),
             "-log", os.path.join(work, prefix + ".log"), "-screen", "none", "-nocite", *extra]
-    r = subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", "demo_3d"), capture_output=True, text=True,
+    r = subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", scene), capture_output=True, text=True,
                        timeout=900)
     if r.returncode != 0:
         sys.stdout.write(r.stdout[-3000:] + r.stderr[-3000:])
@@ -112,7 +112,21 @@ def rolls(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
-CASES = {"rolls": rolls}
+def unconfined(args, c):
+    """The unconfined deck: no side walls, the end walls hold the slab, the wheel rolls."""
+    work = tempfile.mkdtemp(prefix="asphalt-wheel3d-unc-")
+    slab = make_slab(args, work)
+    s, log = run_demo(args, work, 1, slab, "unc", scene="unconfined_3d")
+    c.true("3D unconfined rig reported", "fix wheel/track: 3D unconfined rig" in log)
+    c.true("no side-wall forces", max(map(abs, s["wall_left"] + s["wall_right"])) == 0.0)
+    c.true("the end walls hold the slab", s["end_lo"][-1] < 0 < s["end_hi"][-1])
+    c.true("the wheel rolls over the middle", s["mid_passes"][-1] >= 2)
+    c.true("the rut grows", s["rut_contact"][-1] > 0)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {"rolls": rolls, "unconfined": unconfined}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()
