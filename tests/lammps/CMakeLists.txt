@@ -223,6 +223,7 @@ endforeach()
 # --- the 3D rig (issue 19): the rolling wheel on a small slab of spheres, serial and 2 ranks
 deck_check(wheel3d.rolls check_wheel3d.py rolls mpi scene)
 deck_check(wheel3d.unconfined check_wheel3d.py unconfined scene)
+deck_check(wheel3d.viewers check_wheel3d.py viewers scene)
 
 # --- stability on stiff and extreme scenes (tools/stability_suite.py) ------------------
 deck_check(stability.suite check_stability.py suite stability)

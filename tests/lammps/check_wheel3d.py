@@ -126,7 +126,61 @@ def unconfined(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
-CASES = {"rolls": rolls, "unconfined": unconfined}
+def vtp_piece(path):
+    """The Piece of a text VTK PolyData file of tools/dump2vtk.py and its points."""
+    import xml.etree.ElementTree as ET
+    piece = ET.parse(path).getroot().find("PolyData/Piece")
+    pts = [float(v) for v in piece.find("Points/DataArray").text.split()]
+    return piece, [pts[k:k + 3] for k in range(0, len(pts), 3)]
+
+
+def vtp_arrays(path):
+    """Points, named cell arrays and polygons (connectivity, offsets) of a rig file."""
+    piece, pts = vtp_piece(path)
+    cells = {d.get("Name"): [float(v) for v in d.text.split()] for d in piece.find("CellData")}
+    conn = [int(v) for v in piece.find("Polys/DataArray[@Name='connectivity']").text.split()]
+    offs = [int(v) for v in piece.find("Polys/DataArray[@Name='offsets']").text.split()]
+    return pts, cells, conn, offs
+
+
+def viewers(args, c):
+    """tools/dump2vtk.py on a 3D run: the spheres in 3D, the wheel as a cylinder of radius
+    R about its axis at the rig file's height and z, its stripes turned by z / R."""
+    work = tempfile.mkdtemp(prefix="asphalt-wheel3d-vtk-")
+    slab = make_slab(args, work)
+    run_demo(args, work, 1, slab, "v", extra=("-var", "dump", "500"))
+    prefix = os.path.join(work, "v")
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "dump2vtk.py"), prefix], capture_output=True,
+                       text=True)
+    c.true(f"dump2vtk.py exits 0 ({r.stdout.strip()[-200:]}{r.stderr.strip()[-300:]})", r.returncode == 0)
+    rig = asphalt_io.read_rig(prefix + ".rig3d.dat", three=True)
+    frames = sorted(rig)
+    c.true(f"frames ({len(frames)})", len(frames) >= 4)
+    turns = []
+    for step in frames:
+        pts, cells, conn, offs = vtp_arrays(os.path.join(prefix + "_vtk", f"rig_{step:010d}.vtp"))
+        row = rig[step]
+        R, yc, zc = row["wheel_radius"], row["wheel_y"] + row["wheel_radius"], row["wheel_z"]
+        wheel = [k for k, sf in enumerate(cells["surface"]) if sf == 3]
+        starts = [0] + offs[:-1]
+        corners = [pts[conn[j]] for k in wheel for j in range(starts[k], offs[k])]
+        worst = max(abs(math.hypot(p[1] - yc, p[2] - zc) - R) for p in corners)
+        c.true(f"step {step}: the wheel's points on its cylinder ({worst:.2e} m)", worst < 1e-9 * R / 1e-3)
+        c.true(f"step {step}: the wheel's width", min(p[0] for p in corners) == row["wheel_xlo"] and
+               max(p[0] for p in corners) == row["wheel_xhi"])
+        k0 = next(k for k in wheel if cells["stripe"][k] == 0)   # the first facet's first corner: angle z / R
+        p0 = pts[conn[starts[k0]]]
+        turns.append(math.atan2(p0[2] - zc, yc - p0[1]) % (2 * math.pi))
+        c.true(f"step {step}: the first facet at angle z / R",
+               abs((turns[-1] - (zc / R) % (2 * math.pi) + math.pi) % (2 * math.pi) - math.pi) < 1e-6)
+    _, parts = vtp_piece(os.path.join(prefix + "_vtk", f"particles_{frames[-1]:010d}.vtp"))
+    c.true(f"the spheres are in 3D ({len(parts)} points spread in z)",
+           max(p[2] for p in parts) - min(p[2] for p in parts) > 0.5 * D)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {"rolls": rolls, "unconfined": unconfined, "viewers": viewers}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()
