@@ -224,6 +224,7 @@ endforeach()
 deck_check(wheel3d.rolls check_wheel3d.py rolls mpi scene)
 deck_check(wheel3d.unconfined check_wheel3d.py unconfined scene)
 deck_check(wheel3d.viewers check_wheel3d.py viewers scene)
+deck_check(wheel3d.resume check_wheel3d.py resume scene)
 
 # --- stability on stiff and extreme scenes (tools/stability_suite.py) ------------------
 deck_check(stability.suite check_stability.py suite stability)

@@ -30,9 +30,9 @@ def make_slab(args, work):
     return slab
 
 
-def run_demo(args, work, np, slab, prefix, extra=(), scene="confined_3d"):
+def run_demo(args, work, np, slab, prefix, extra=(), scene="confined_3d", time="0.1"):
     cmd = [] if np == 1 else lmptest.mpi_prefix(args.mpiexec, np)
-    cmd += [*lmptest.shlex.split(args.lmp), "-in", f"in.{scene}", "-var", "sample", slab, "-var", "time", "0.1",
+    cmd += [*lmptest.shlex.split(args.lmp), "-in", f"in.{scene}", "-var", "sample", slab, "-var", "time", time,
             "-var", "travel", str(TRAVEL), "-var", "width", str(WIDTH), "-var", "cpm", str(CPM),
             "-var", "every", "100", "-var", "prefix", os.path.join(work, prefix),
             "-log", os.path.join(work, prefix + ".log"), "-screen", "none", "-nocite", *extra]
@@ -180,7 +180,26 @@ def viewers(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
-CASES = {"rolls": rolls, "unconfined": unconfined, "viewers": viewers}
+def resume(args, c):
+    """A run stopped and resumed from its restart file (-var resume yes) continues the same
+    run: the same rows, none missing or twice, the same values (the wheel's stroke, its
+    passes over the middle and the servo's state come back from the rig's restart record,
+    the wall contacts' history from its per-atom store, the bonds' from the pair's)."""
+    work = tempfile.mkdtemp(prefix="asphalt-wheel3d-resume-")
+    slab = make_slab(args, work)
+    a, _ = run_demo(args, work, 1, slab, "whole", time="0.06")
+    run_demo(args, work, 1, slab, "parts", time="0.035", extra=("-var", "restart", "500"))
+    b, log = run_demo(args, work, 1, slab, "parts", time="0.06",
+                      extra=("-var", "restart", "500", "-var", "resume", "yes"))
+    c.true(f"the same steps, none missing or twice ({len(b['step'])} rows)", b["step"] == a["step"])
+    for col in ("wheel_z", "wheel_vz", "rut_contact", "wheel_force", "patch_area", "mid_passes", "intact"):
+        c.true(f"the same {col} in every row", a[col] == b[col])
+    c.true("the resumed run said where it went on from", "kept" in log)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {"rolls": rolls, "unconfined": unconfined, "viewers": viewers, "resume": resume}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()
