@@ -3,7 +3,11 @@
 on a small sample with one thing pushed to an extreme each, and the outcome each must
 have -- it runs and stays finite, or it is refused with a clear message; never NaN
 positions, never a hang.  Prints a table; exits 1 if an outcome differs.
-  stability_suite.py --sample FILE [--lmp build/lmp] [--steps 3000] [--only NAME,...]"""
+  stability_suite.py --sample FILE [--lmp build/lmp] [--steps 3000] [--only NAME,...] [--dim 3]
+--dim 3: the same cases on the 3D test (examples/confined_3d: the rolling wheel, here with
+a 10 mm wide wheel on a travel of a third of the slab's length, at 20 cycles/s so that it
+moves within the run), on a slab of spheres (tools/make_sample.py --dim 3); load_x10 is
+ten times the mean pressure on the wheel's patch."""
 
 import argparse
 import math
@@ -88,13 +92,33 @@ CASES = {
 }
 
 
+# 3D (--dim 3): the outcomes that differ.  Diameters x1.06 in a slab of spheres are
+# flagged but do not push a sphere through a surface within the run (measured: the slab
+# swells, the wheel rises 0.15 mm in 3000 steps).
+CASES_3D = {
+    "load_x10": ("10 x the mean pressure on the wheel's patch (140 kPa)", {}, {"load": 7000}, "runs"),
+    "overlaps_large": ("every diameter x1.06 after packing: overlaps up to ~30 % of the radius", {},
+                       {"diameter": 1.06, "flag": r"unbonded contacts overlap by up to"},
+                       ("flagged", r"unbonded contacts overlap by up to")),
+}
+
+
 def bounds(log):
     m = re.search(r"stable below ([0-9.eE+-]+) \(atom \d+\) and unstable above ([0-9.eE+-]+)", log)
     return {"stable": float(m.group(1)), "unstable": float(m.group(2))} if m else None
 
 
-def run_case(lmp, sample, steps, name, work):
-    desc, factors, var, expect = CASES[name]
+def deck(dim):
+    """(folder, deck, table suffix, extra variables) of the scene the suite runs."""
+    if dim == 3:
+        return ("confined_3d", "in.confined_3d", ".rut3d.dat",
+                ["-var", "width", "0.01", "-var", "travel", "0.006", "-var", "cpm", "1200"])
+    return "confined", "in.confined", ".rut.dat", []
+
+
+def run_case(lmp, sample, steps, name, work, dim=2):
+    desc, factors, var, expect = CASES_3D[name] if dim == 3 and name in CASES_3D else CASES[name]
+    folder, infile, table, extra = deck(dim)
     pfile = os.path.join(work, f"{name}.vepd")
     with open(pfile, "w") as f:
         f.write(scaled_params(factors))
@@ -105,23 +129,23 @@ def run_case(lmp, sample, steps, name, work):
         sample = scaled
     if "dtfactor" in var:
         # ask the pair style for the packing's bounds first (a run of 0 steps)
-        probe = subprocess.run([*lmp.split(), "-in", "in.confined", "-var", "sample", sample, "-var", "params", pfile,
+        probe = subprocess.run([*lmp.split(), "-in", infile, "-var", "sample", sample, "-var", "params", pfile,
                                 "-var", "mscale", "1", "-var", "dt", "1e-6",
                                 "-var", "time", "0", "-var", "prefix", os.path.join(work, name + "_probe"),
-                                "-log", "none", "-nocite"], cwd=os.path.join(ROOT, "examples", "confined"),
+                                "-log", "none", "-nocite", *extra], cwd=os.path.join(ROOT, "examples", folder),
                                capture_output=True, text=True, timeout=300)
         which, factor = var["dtfactor"]
         dt = factor * bounds(probe.stdout)[which]
     steps = var.get("steps", steps)
     t = steps * dt
-    cmd = [*lmp.split(), "-in", "in.confined", "-var", "sample", sample, "-var", "params", pfile,
+    cmd = [*lmp.split(), "-in", infile, "-var", "sample", sample, "-var", "params", pfile,
            "-var", "time", repr(t), "-var", "dt", repr(dt), "-var", "mscale", "1",
            "-var", "every", str(max(1, steps // 20)),
-           "-var", "prefix", os.path.join(work, name), "-log", "none", "-nocite"]
-    if "load" in var:
-        cmd += ["-var", "load", str(var["load"])]
+           "-var", "prefix", os.path.join(work, name), "-log", "none", "-nocite", *extra]
+    if "load" in var:  # (3D: the same factor on the mean pressure of the wheel's patch)
+        cmd += ["-var", "load", str(var["load"])] if dim == 2 else ["-var", "pressure", str(14000.0 * var["load"] / 700)]
     try:
-        r = subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", "confined"), capture_output=True, text=True,
+        r = subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", folder), capture_output=True, text=True,
                            timeout=600)
     except subprocess.TimeoutExpired:
         return desc, expect, "hang", "timed out", False
@@ -136,7 +160,7 @@ def run_case(lmp, sample, steps, name, work):
             return desc, expect, "flagged, stopped", msg[:160], flagged
         ok = isinstance(expect, tuple) and re.search(expect[1], msg) is not None and flagged
         return desc, expect, "refused" + ("" if flagged else ", not flagged"), msg[:160], ok
-    d = asphalt_io.read_table(os.path.join(work, name + ".rut.dat"), need=("rut_contact",), arrays=False)
+    d = asphalt_io.read_table(os.path.join(work, name + table), need=("rut_contact",), arrays=False)
     finite = all(math.isfinite(v) for c in d.values() for v in c)
     rut = d["rut_contact"][-1] if d["rut_contact"] else float("nan")
     detail = f"rut depth {1e3 * rut:.4g} mm after {steps} steps of {dt:.3g} s"
@@ -154,6 +178,7 @@ def main(argv=None):
     p.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
     p.add_argument("--steps", type=int, default=3000)
     p.add_argument("--only", default="")
+    p.add_argument("--dim", type=int, default=2, choices=(2, 3))
     a = p.parse_args(argv)
     names = a.only.split(",") if a.only else list(CASES)
     bad = 0
@@ -162,7 +187,7 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as work:
         sample = os.path.abspath(a.sample)
         for n in names:
-            desc, expect, outcome, detail, ok = run_case(a.lmp, sample, a.steps, n, work)
+            desc, expect, outcome, detail, ok = run_case(a.lmp, sample, a.steps, n, work, a.dim)
             bad += not ok
             e = expect if isinstance(expect, str) else expect[0]
             print(f"| {n} | {desc} | {e} | {outcome}{'' if ok else ' (UNEXPECTED)'} | {detail} |")

@@ -228,6 +228,7 @@ deck_check(wheel3d.resume check_wheel3d.py resume scene)
 
 # --- stability on stiff and extreme scenes (tools/stability_suite.py) ------------------
 deck_check(stability.suite check_stability.py suite stability)
+deck_check(stability.suite_3d check_stability.py suite_3d stability)
 
 # --- regression: the short confined and unconfined runs against recorded results -----
 deck_check(regression.confined check_regression.py confined regression)
