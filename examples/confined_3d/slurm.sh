@@ -1,7 +1,7 @@
 #!/bin/bash
 # A batch script for the full-size confined 3D test on a cluster (Slurm; issue 19).
 # The slab (305 x 50 x 305 mm, about 3.5e5 spheres) is generated once, on one core, and
-# kept outside git (about an hour here):
+# kept outside git (about 3 h on one core here, our estimate):
 #   tools/make_sample.py --dim 3 --width 0.305 --height 0.05 --depth 0.305 --seed 1 \
 #       --out examples/sample/slab_305x50x305_s1.data
 # The build: the plugin against the cluster's LAMMPS (README, "LAMMPS versions, the
