@@ -217,9 +217,11 @@ void FixWheelTrack::setup(int /*vflag*/)
   if (!rig.geometry_set) {
     set_geometry();
     check_overlaps();
-    // the packing's locked-in forces (pair gran/vepd measured them at this set-up) against the load
+    // the packing's locked-in forces (pair gran/vepd measured them at this set-up) against the
+    // load (2D, N/m; 3D with a force load, N; a 3D pressure has no force to compare before
+    // the patch is measured)
     PairGranVepd *pair = PairGranVepd::find(lmp);
-    if (pair && comm->me == 0) {
+    if (pair && comm->me == 0 && (rig.settings.dim == 2 || rig.settings.pressure == 0.0)) {
       const PairGranVepd::LockedForces &L = pair->locked_forces();
       const std::string msg = rig::locked_force_warning(L.largest, L.i, L.j, rig.settings.load.load);
       if (!msg.empty()) error->warning(FLERR, msg);

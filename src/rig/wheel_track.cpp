@@ -17,7 +17,7 @@ std::string g6(double v) { return Keywords::str(v); }
 
 bool RigSettings::any_geometry() const {
   bool any = plate_y.set || plate_w.set || wheel_x.set || wheel_y.set || gauge_y.set || user_wheel_w ||
-      user_wheel_h;
+      user_wheel_h || user_wheel_r || travel.set;
   for (const auto& o : sample) any = any || o.set;
   for (const auto& o : walls) any = any || o.set;
   return any;
@@ -465,7 +465,8 @@ StepEvents WheelTrack::after_contacts(std::int64_t step, double dt) {
   if (settings.dim == 3 && full) {
     // the middle station: the wheel's axis crossed it in this step (the device's reading)
     const double zm = geometry.wheel_zmid, z_prev = wheel_z_last;
-    if ((z_prev - zm) * (wheel_z - zm) <= 0.0 && wheel_z != z_prev) {
+    // (half-open: a step that lands exactly on z_mid counts once, not again at the next)
+    if ((z_prev < zm && wheel_z >= zm) || (z_prev > zm && wheel_z <= zm)) {
       if (mid_passes == 0.0) y_mid_first = wheel_y;
       y_mid_last = wheel_y;
       mid_passes += 1.0;
@@ -519,7 +520,7 @@ double WheelTrack::output(int n, const double gauge_now[2]) const {
     case CONFINED: return settings.confined ? 1.0 : 0.0;
     case WHEEL_Z: return wheel_z;
     case WHEEL_VZ: return wheel_vz;
-    case WHEEL_OMEGA: return settings.dim == 3 ? wheel_vz / g.wheel_r : 0.0;
+    case WHEEL_OMEGA: return settings.dim == 3 && geometry_set ? wheel_vz / g.wheel_r : 0.0;
     case RUT_MID: return mid_passes > 0.0 ? y_mid_first - y_mid_last : 0.0;
     case MID_PASSES: return mid_passes;
     case WHEEL_FZ: return r[Reactions::WFZ];
