@@ -3,13 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace rig {
 
 namespace {
 constexpr int RESTART_VERSION = 3;
 constexpr int RESTART_SIZE = 27;     // 2D
-constexpr int RESTART_SIZE_3D = 38;  // 3D: the 2D record and the stroke's state
+constexpr int RESTART_SIZE_3D = 39;  // 3D: the 2D record and the stroke's state and rate
 constexpr double kTwoPi = 6.283185307179586;
 
 std::string g6(double v) { return Keywords::str(v); }
@@ -559,7 +560,7 @@ std::vector<double> WheelTrack::pack() const {
           clock.dt_base};
   if (three)  // the 2D record, then the stroke's geometry and state
     list.insert(list.end(), {g.sample_zlo, g.sample_zhi, g.wheel_zmid, g.travel, g.wheel_r, wheel_z, wheel_vz,
-                             t_full, mid_passes, y_mid_first, y_mid_last});
+                             t_full, mid_passes, y_mid_first, y_mid_last, settings.load.passes_per_min});
   return list;
 }
 
@@ -599,6 +600,16 @@ bool WheelTrack::unpack(const double* list) {
                       &t_full, &mid_passes, &y_mid_first, &y_mid_last})
       *v = list[m++];
     wheel_z_last = wheel_z;
+    // the stroke's phase comes from the loading time and the rate: another rate would move
+    // the wheel at once (up to the whole travel) and make the passes jump
+    const double ppm = list[m++];
+    if (full && ppm != settings.load.passes_per_min) {
+      auto num = [](double v) { char b[32]; std::snprintf(b, sizeof(b), "%.15g", v); return std::string(b); };
+      throw KeywordError("Fix wheel/track: passes/min = " + num(settings.load.passes_per_min) +
+                         " differs from the restart file's " + num(ppm) +
+                         ": the rolling wheel would jump along its stroke; give passes/min " + num(ppm) +
+                         " to go on (or start again from the data file)");
+    }
   }
   surfaces_.clear();  // rebuilt from the restored geometry
   if (geometry_set) place_wheel();

@@ -552,7 +552,7 @@ TEST(WheelTrack, ThreeDimensionalRestartRoundTrip) {
   a.full = true, a.t_full = 0.1, a.mid_passes = 3, a.y_mid_first = 0.0259, a.y_mid_last = 0.0255;
   a.move_wheel(1e-4);
   const std::vector<double> rec = a.pack();
-  EXPECT_EQ(rec.size(), 38u);
+  EXPECT_EQ(rec.size(), 39u);
   WheelTrack b(st);
   EXPECT_TRUE(b.unpack(rec.data()));
   EXPECT_EQ(b.pack(), rec);
@@ -562,6 +562,17 @@ TEST(WheelTrack, ThreeDimensionalRestartRoundTrip) {
   // a 2D record in a 3D rig (and back) is refused
   WheelTrack two;
   EXPECT_THROW(two.unpack(rec.data()), KeywordError);
+  // another stroke rate after the event would make the wheel jump: refused
+  RigSettings other = st;
+  other.load.passes_per_min = 60.0;
+  WheelTrack c(other);
+  try {
+    c.unpack(rec.data());
+    ADD_FAILURE() << "a changed passes/min was accepted";
+  } catch (KeywordError& e) {
+    EXPECT_NE(std::string(e.what()).find("passes/min = 60 differs from the restart file's 53"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Geometry, DefaultsAndErrors) {
