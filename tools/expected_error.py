@@ -5,7 +5,7 @@ written by tools/accuracy_study.py).  examples/common/wheel_tracking.in calls it
 end of every run:
 
   expected_error.py --scene confined --mscale 1e4 --dt 1.8e-4 --critical 3.7e-4 [--time 600]
-                    [--loading cyclic] [--law 2] [--gravity 9.81]
+                    [--loading cyclic] [--law 2] [--gravity 9.81] [--geometry slice]
 
 --critical is the packing's guaranteed-stable time step at the run's density scaling
 (pair gran/vepd, compute pair gran/vepd [1]).  The settings match a studied run when the
@@ -13,7 +13,9 @@ density scaling is the same and the time step, as a fraction of the critical est
 is at most the studied one; between two studied scalings the larger one bounds the
 error.  Anything else is outside the studied range, and the tool says so.  A study made
 with another contact-law version (compute pair gran/vepd value 3) or another gravity
-applies to no run: then no estimate is given; likewise a run whose parameter file
+applies to no run: then no estimate is given, as for a geometry without a study
+(--geometry: 2d, the default; slice, the 3D slice of examples/slice_3d; 3d, the rolling
+wheel of examples/*_3d: tools/accuracy/<scene>_slice.json, <scene>_3d.json); likewise a run whose parameter file
 (--params, the deck's ${params}) is not the study's (the study's params_sha256; a study
 without the key was made with potentials/AC10.vepd as of issue 15: STUDY_PARAMS_SHA256)."""
 
@@ -29,6 +31,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 # the parameter file of a study without params_sha256: potentials/AC10.vepd as the committed
 # studies (tools/accuracy/*.json) were made with
 STUDY_PARAMS_SHA256 = "7b122c4e90d329cf99932e69701f9b56c85bf947ccd8b45175a40f387ab59ae0"
+
+
+# the study file's suffix and the words for each geometry
+GEOMETRY = {"2d": ("", ""), "slice": ("_slice", " (3D slice)"), "3d": ("_3d", " (3D, rolling wheel)")}
 
 
 def estimate(study, mscale, frac):
@@ -64,6 +70,8 @@ def main(argv=None):
     p.add_argument("--critical", type=float, required=True)
     p.add_argument("--time", type=float, default=None, help="the run's loading time (s)")
     p.add_argument("--loading", default="static", choices=("static", "cyclic"))
+    p.add_argument("--geometry", default="2d", choices=tuple(GEOMETRY),
+                   help="2d (disks), slice (the 2D rig on a periodic slice of spheres), 3d (the rolling wheel)")
     p.add_argument("--law", type=float, default=None, help="the run's contact-law version (vepd::kLawVersion)")
     p.add_argument("--gravity", type=float, default=None, help="the run's gravity (m/s^2 on the real masses)")
     p.add_argument("--params", default=None, type=asphalt_io.path_arg,
@@ -112,14 +120,16 @@ def physics_mismatch(study, a, cyclic):
 
 def report(a):
     cyclic = a.loading == "cyclic"
-    path = a.study or os.path.join(HERE, "accuracy", f"{a.scene}{'_cyclic' if cyclic else ''}.json")
+    suffix, words = GEOMETRY[a.geometry]
+    path = a.study or os.path.join(HERE, "accuracy", f"{a.scene}{suffix}{'_cyclic' if cyclic else ''}.json")
     head = f"expected error (docs/accuracy.md): density scaling {a.mscale:g}, dt {a.dt:.4g} s"
     if not (a.critical > 0):
         return f"{head}: no critical estimate from pair gran/vepd (dt/check none?): no estimate"
     frac = a.dt / a.critical
     head += f" = {frac:.3g} x the critical estimate {a.critical:.4g} s"
     if not os.path.exists(path):
-        return f"{head}: no study for scene {a.scene}{' with cyclic loading' if cyclic else ''} ({path}): no estimate"
+        return (f"{head}: no study for scene {a.scene}{words}{' with cyclic loading' if cyclic else ''} ({path}): "
+                f"no estimate")
     with open(path) as f:
         study = json.load(f)
     where = f"{study['scene']}, {study['sample']}, {study['time']:g} s of loading"

@@ -14,6 +14,7 @@ docs/sample-generation.md.
 
   tools/make_sample.py --width 0.2033 --height 0.05 --seed 1 --out sample_203_s1.data
   tools/make_sample.py --dim 3 --width 0.04 --height 0.025 --depth 0.06 --seed 1 --out slab_40x25x60_s1.data
+  tools/make_sample.py --dim 3 --periodic-z --width 0.2033 --height 0.05 --depth 0.03 --out slice_203x50x30_s1.data
 
 Lengths on the command line are in metres (units si); the gradation file is in mm and
 percent passing by mass.
@@ -54,6 +55,9 @@ POROSITY_RANGE = {2: (0.08, 0.20), 3: (0.22, 0.40)}
 # the default target: the seed's 2D value 0.12; in 3D ours, 0.31: the overlaps of the
 # 3D slab are then those of the 2D samples at 0.12 (docs/sample-generation.md)
 POROSITY_DEFAULT = {2: 0.12, 3: 0.31}
+# the wheel-tracking decks' neighbour skin (m): a periodic slice must be longer than twice a
+# contact's reach, the largest diameter + the skin (pair gran/vepd refuses a shorter one)
+PAIR_SKIN = 0.0005
 # below this mean coordination (walls included) the particles hardly touch: a loose
 # packing, not a jammed one (a frictionless jammed packing has about 4 in 2D, 6 in 3D)
 MIN_COORDINATION = {2: 3.0, 3: 4.5}
@@ -240,10 +244,11 @@ def make_sizes(grad, args, rng):
 
 
 # ------------------------------------------------------------------- placement
-def random_placement(diams, extent, lam, rng, attempts=2000):
+def random_placement(diams, extent, lam, rng, attempts=2000, periodic=None):
     """Random sequential addition, largest first, of particles of diameter lam*d without
-    overlap inside the mould [0, extent[k]] (2D: W, H; 3D: W, D, H).  Returns positions
-    (tuples) or None if a particle found no place."""
+    overlap inside the mould [0, extent[k]] (2D: W, H; 3D: W, H, D).  periodic: an axis
+    along which the mould repeats (3D slice: 2, z), measured by the nearest image.
+    Returns positions (tuples) or None if a particle found no place."""
     dim = len(extent)
     order = sorted(range(len(diams)), key=lambda i: -diams[i])
     r = [0.5 * lam * d for d in diams]
@@ -253,15 +258,25 @@ def random_placement(diams, extent, lam, rng, attempts=2000):
     grid = {}
     pos = [None] * len(diams)
 
+    def span(p, ri, pad, k):
+        a, b = math.floor((p[k] - ri) / cs[k]) - pad, math.floor((p[k] + ri) / cs[k]) + pad
+        if k == periodic:
+            return sorted({c % nc[k] for c in range(a, b + 1)})
+        return range(max(0, a), min(nc[k] - 1, b) + 1)
+
     def cells(p, ri, pad):
-        return itertools.product(*[range(max(0, int((p[k] - ri) / cs[k]) - pad),
-                                         min(nc[k] - 1, int((p[k] + ri) / cs[k]) + pad) + 1) for k in range(dim)])
+        return itertools.product(*[span(p, ri, pad, k) for k in range(dim)])
+
+    def draw(ri):
+        # (one draw per axis; along the periodic one anywhere, else clear of the walls)
+        return tuple((L * rng.random()) if k == periodic else (ri + (L - 2 * ri) * rng.random())
+                     for k, L in enumerate(extent))
     for i in order:
         ri = r[i]
         if any(2 * ri > L for L in extent):
             return None
         for _ in range(attempts):
-            p = tuple(ri + (L - 2 * ri) * rng.random() for L in extent)
+            p = draw(ri)
             ok = True
             seen = set()
             for key in cells(p, ri, 1):
@@ -272,7 +287,10 @@ def random_placement(diams, extent, lam, rng, attempts=2000):
                     q = pos[k]
                     d2 = 0.0
                     for a in range(dim):
-                        d2 += (p[a] - q[a]) * (p[a] - q[a])
+                        da = p[a] - q[a]
+                        if a == periodic:
+                            da -= extent[a] * round(da / extent[a])
+                        d2 += da * da
                     if d2 < (ri + r[k]) ** 2:
                         ok = False
                         break
@@ -289,7 +307,15 @@ def random_placement(diams, extent, lam, rng, attempts=2000):
 
 
 # ------------------------------------------------------------------ analysis
-def contacts(P, r, extent, gap=0.0):
+def _nearest(v, periodic_len):
+    """Differences along z to their nearest image (periodic_len: the slice's length)."""
+    if periodic_len:
+        v = v.copy()
+        v[..., 2] -= periodic_len * np.round(v[..., 2] / periodic_len)
+    return v
+
+
+def contacts(P, r, extent, gap=0.0, periodic_len=None):
     """Pairs (i, j, overlap) with r_i + r_j - dist > -gap * min(r), and the wall overlaps
     (rows: the lower and the upper wall of each axis in turn).  P: positions (n x dim)."""
     n = len(r)
@@ -314,12 +340,14 @@ def contacts(P, r, extent, gap=0.0):
         if dim == 2:
             d = np.hypot(P[js, 0] - P[i, 0], P[js, 1] - P[i, 1])
         else:
-            d = np.sqrt(np.sum((P[js] - P[i]) ** 2, axis=1))
+            d = np.sqrt(np.sum(_nearest(P[js] - P[i], periodic_len) ** 2, axis=1))
         ov = r[i] + r[js] - d
         m = ov > -gap * np.minimum(r[i], r[js])
         for j, o in zip(js[m], ov[m]):
             pairs.append((i, int(j), float(o)))
-    walls = np.stack([w for k in range(dim) for w in (r - P[:, k], P[:, k] + r - extent[k])])
+    # (no walls along a periodic z)
+    axes = range(2) if periodic_len else range(dim)
+    walls = np.stack([w for k in axes for w in (r - P[:, k], P[:, k] + r - extent[k])])
     return pairs, walls
 
 
@@ -327,7 +355,8 @@ def analyse(ids, types, P, d, args, bands, grad, rr, replaced, t_pack):
     r = 0.5 * d
     W, H = args.width, args.height
     dim = args.dim
-    pairs, walls = contacts(P, r, extent(args), gap=0.05)
+    Lp = args.depth if getattr(args, "periodic_z", False) else None
+    pairs, walls = contacts(P, r, extent(args), gap=0.05, periodic_len=Lp)
     n = len(r)
     z = np.zeros(n, int)
     max_rel, max_abs, worst = 0.0, 0.0, None
@@ -412,13 +441,14 @@ def analyse(ids, types, P, d, args, bands, grad, rr, replaced, t_pack):
         "p99_overlap_rel": float(np.percentile(ov, 99)),
         "max_wall_overlap_rel": wall_rel,
         "overlap_by_category": by_cat,
-        "fabric_anisotropy": fabric(P, pairs),
+        "fabric_anisotropy": fabric(P, pairs, Lp),
         "pack_seconds": t_pack,
     })
     if dim == 2:
         res["mass_2mm_disk_kg_per_m"] = args.density * math.pi * 0.001 ** 2
     else:
         res["depth_m"] = args.depth
+        res["periodic_z"] = bool(Lp)
         res["mass_2mm_sphere_kg"] = args.density * 4.0 / 3.0 * math.pi * 0.001 ** 3
     return res
 
@@ -443,7 +473,7 @@ def lens_volume(r1, r2, dist):
             (dist * dist + 2 * dist * (r1 + r2) - 3 * (r1 - r2) ** 2) / (12.0 * dist))
 
 
-def fabric(P, pairs):
+def fabric(P, pairs, periodic_len=None):
     """Contact fabric anisotropy: the largest minus the smallest eigenvalue of <n n> over
     the contacts (0 = isotropic, 1 = all contacts in one direction); in 2D that is
     2 * (largest eigenvalue - 1/2)."""
@@ -453,7 +483,7 @@ def fabric(P, pairs):
     for i, j, o in pairs:
         if o <= 0:
             continue
-        v = P[j] - P[i]
+        v = _nearest(P[j] - P[i], periodic_len)
         v = v / np.linalg.norm(v)
         nn += np.outer(v, v)
         c += 1
@@ -501,6 +531,8 @@ def run_packing(lmp, workdir, args, lam0):
                               "-var", "rho", repr(args.density), "-var", "lam0", repr(lam0)]
     if args.dim == 3:
         cmd += ["-var", "dim", "3", "-var", "depth", repr(args.depth)]
+        if args.periodic_z:
+            cmd += ["-var", "zbc", "p"]
     cmd += ["-var", "seed", str(1 + args.seed % 900000000)]
     for k in PACK_KEYS + ("model",):
         v = getattr(args, k)
@@ -542,7 +574,8 @@ def write_data(path, ids, types, d, P, args, report):
                "-5.000000000000e-01 5.000000000000e-01 zlo zhi"]
     else:
         head = (f"LAMMPS data file: 3D asphalt slab, tools/make_sample.py v{VERSION}, seed {args.seed}, "
-                f"porosity {report['porosity']:.5f}, types 1 aggregate 2 mastic, x across y up z travel, "
+                f"porosity {report['porosity']:.5f}, types 1 aggregate 2 mastic, x across y up z travel"
+                f"{' (periodic)' if args.periodic_z else ''}, "
                 f"mass = rho 4/3 pi r^3 (rho {args.density:g} kg/m^3)")
         box = [f"0 {fmt(args.width)} xlo xhi", f"0 {fmt(args.height)} ylo yhi", f"0 {fmt(args.depth)} zlo zhi"]
     lines = [head, "", f"{len(ids)} atoms", "2 atom types", ""] + box + ["", "Atoms # sphere", ""]
@@ -569,7 +602,8 @@ def write_report(base, rep):
     what = "spheres" if three else "disks"
     if three:
         L.append(f"3D slab {rep['width_m'] * 1e3:g} x {rep['height_m'] * 1e3:g} x {rep['depth_m'] * 1e3:g} mm "
-                 f"(x across, y up, z along the travel), seed {rep['seed']}")
+                 f"(x across, y up, z along the travel{', periodic' if rep.get('periodic_z') else ''}), "
+                 f"seed {rep['seed']}")
     else:
         L.append(f"sample {rep['width_m'] * 1e3:g} x {rep['height_m'] * 1e3:g} mm, seed {rep['seed']}")
     L.append(f"command: {rep['command']}")
@@ -624,6 +658,9 @@ def parse_args(argv):
     p.add_argument("--width", type=float, default=0.2033, help="mould width W (m), across the wheel's path (2D: the section's width)")
     p.add_argument("--height", type=float, default=0.05, help="mould height H (m)")
     p.add_argument("--depth", type=float, default=None, help="3D: the slab's length D along the wheel's travel, in z (m)")
+    p.add_argument("--periodic-z", action="store_true",
+                   help="3D: a slice that repeats along z (no end walls; fix wheel/track section yes): "
+                        "the packing is periodic along z, and the data file is for boundary f f p")
     p.add_argument("--porosity", type=float, default=None,
                    help="target porosity (default: 0.12 in 2D, the seed's area porosity; 0.31 in 3D, ours: "
                         "docs/sample-generation.md)")
@@ -657,6 +694,7 @@ def parse_args(argv):
             p.error(msg)
     need(a.dim == 3 or a.depth is None, "--depth is for --dim 3 (a 2D mould is W x H)")
     need(a.dim == 2 or a.depth is not None, "--dim 3 needs --depth D (the slab's length along the travel, m)")
+    need(a.dim == 3 or not a.periodic_z, "--periodic-z is for --dim 3 (a slice of spheres that repeats along z)")
     for k in ("width", "height", "dmin", "threshold", "density", "max_overlap", "max_overlap_all", "lam0") + \
             (("depth",) if a.dim == 3 else ()):
         v = getattr(a, k)
@@ -706,6 +744,11 @@ def main(argv=None):
                           f"(docs/sample-generation.md)")
     lmp = find_lmp(args.lmp)
     rng = random.Random(args.seed)
+    if args.periodic_z and args.depth <= 2.0 * (dmax + PAIR_SKIN):
+        raise SampleError(f"--depth {args.depth * 1e3:g} mm is too short for a periodic slice: pair gran/vepd needs "
+                          f"a periodic length above twice a contact's reach, 2 x ({grad[0][0]:g} mm, the largest "
+                          f"particle, + {PAIR_SKIN * 1e3:g} mm skin) = {2e3 * (dmax + PAIR_SKIN):g} mm, so that no "
+                          f"sphere touches two images of another")
     bands, rr, disks, replaced = make_sizes(grad, args, rng)
     diams = [d for d, _ in disks]
     types = [bands[ib]["type"] for _, ib in disks]
@@ -713,7 +756,7 @@ def main(argv=None):
     lam = args.lam0
     pos = None
     for _ in range(8):
-        pos = random_placement(diams, ext, lam, rng)
+        pos = random_placement(diams, ext, lam, rng, periodic=2 if args.periodic_z else None)
         if pos is not None:
             break
         lam *= 0.95

@@ -49,6 +49,10 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
   } catch (rig::KeywordError &e) {
     error->all(FLERR, e.what());
   }
+  // section yes: the 2D rig on a slice that repeats along z (its thickness: the box's)
+  if (rig.settings.section && !domain->zperiodic)
+    error->all(FLERR, "Fix wheel/track section yes needs a box periodic along z (boundary f f p): the slice "
+               "repeats along the travel, and the section's rig has no end walls");
   rig.program = rig::LoadProgram(rig.settings.load, update->dt);
 
   vector_flag = 1;
@@ -81,7 +85,8 @@ void FixWheelTrack::set_arrays(int i)
 
 rig::LocalParticles FixWheelTrack::particles() const
 {
-  return {atom->nlocal, domain->dimension, atom->x, atom->radius, atom->mask, groupbit};
+  // (the rig's dimension: a section on a 3D slice measures the spheres as the 2D rig does)
+  return {atom->nlocal, rig.dim(), atom->x, atom->radius, atom->mask, groupbit};
 }
 
 /* The optional 'file material_1 ... material_N' (else the pair's): read and kept to be
@@ -158,7 +163,7 @@ void FixWheelTrack::init_walls()
   PairGranVepd *pair = PairGranVepd::find(lmp);
   if (pair) {
     // (3D: no slab; A_c = pi R^2, seed Eq. 21)
-    const std::string msg = s.dim == 2 ? rig::adopt_thickness(s, pair->thickness_2d()) : std::string();
+    const std::string msg = s.dim == 2 && !s.section ? rig::adopt_thickness(s, pair->thickness_2d()) : std::string();
     if (!msg.empty()) error->all(FLERR, msg);
     const std::vector<std::string> &pm = pair->type_materials();
     laws = asphalt_dem::wall_laws(lmp, *pair->parameter_set(), pm, "Fix wheel/track (pair gran/vepd's file)");
@@ -170,6 +175,7 @@ void FixWheelTrack::init_walls()
   } else if (laws.empty())
     error->all(FLERR, "Fix wheel/track needs a parameter file and materials ('fix ID group wheel/track <file> "
                "<material for each atom type> ...') when pair_style gran/vepd is not active");
+  if (s.section) s.thickness = domain->zprd;    // the load and forces per unit thickness of the slice
   walls.clear();
   for (int t = 0; t < (int) laws.size(); t++)
     walls.emplace_back(vepd::Contact::WALL, domain->dimension, t, laws[t], nullptr, update->dt, s.thickness);
@@ -223,15 +229,16 @@ void FixWheelTrack::setup(int /*vflag*/)
     PairGranVepd *pair = PairGranVepd::find(lmp);
     if (pair && comm->me == 0 && (rig.settings.dim == 2 || rig.settings.pressure == 0.0)) {
       const PairGranVepd::LockedForces &L = pair->locked_forces();
-      const std::string msg = rig::locked_force_warning(L.largest, L.i, L.j, rig.settings.load.load);
+      // (section yes: a sphere's force per unit thickness of the slice, as the load's)
+      const double per = rig.settings.section ? rig.settings.thickness : 1.0;
+      const std::string msg = rig::locked_force_warning(L.largest / per, L.i, L.j, rig.settings.load.load);
       if (!msg.empty()) error->warning(FLERR, msg);
     }
   }
   rig.setup(update->ntimestep, update->dt);
   gauge_step = -1;    // atoms may have moved (displace_atoms, run 0) at the same step
   // forces at the start of the run; no history update (as wall/gran)
-  if (domain->dimension == 3) contacts<3>(false);
-  else contacts<2>(false);
+  contacts_now(false);
   update_output_variables();
 }
 
@@ -244,8 +251,7 @@ void FixWheelTrack::reset_dt()
 void FixWheelTrack::post_force(int /*vflag*/)
 {
   rig.move_wheel(update->dt);
-  if (domain->dimension == 3) contacts<3>(true);
-  else contacts<2>(true);
+  contacts_now(true);
   const rig::StepEvents ev = rig.after_contacts(update->ntimestep, update->dt);
   if (ev.full) {
     measure_gauges(rig.gauge_ref);
@@ -269,11 +275,20 @@ void FixWheelTrack::post_run()
   if (comm->me == 0) error->warning(FLERR, rig::unfinished_full_load(rig));
 }
 
-/* Forces of the plate, the walls and the wheel on the group's atoms; the reactions go
-   to rig.reactions (identical on every rank). */
-template <int DIM> void FixWheelTrack::contacts(bool update_history)
+/* The contact loop compiled for the particles' dimension and the rig's surfaces: 2D;
+   3D with the rolling wheel; 3D with the 2D section's rig (section yes). */
+void FixWheelTrack::contacts_now(bool update_history)
 {
-  constexpr int NS = DIM == 2 ? rig::NSURF_2D : rig::NSURF;    // rig::surface_count
+  if (domain->dimension == 2) contacts<2, rig::NSURF_2D>(update_history);
+  else if (rig.nsurf() == rig::NSURF) contacts<3, rig::NSURF>(update_history);
+  else contacts<3, rig::NSURF_2D>(update_history);
+}
+
+/* Forces of the plate, the walls and the wheel on the group's atoms; the reactions go
+   to rig.reactions (identical on every rank).  NS: the rig's surfaces (rig::surface_count). */
+template <int DIM, int NS> void FixWheelTrack::contacts(bool update_history)
+{
+  constexpr bool PATCH = NS == rig::NSURF;                   // the rolling wheel's contact patch
   constexpr int NH = NS * (DIM == 2 ? 1 : 3);                 // vepd::Contact::wall_history_size
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius;
@@ -320,7 +335,7 @@ template <int DIM> void FixWheelTrack::contacts(bool update_history)
         f[i][2] += res.f[2];
         torque[i][0] += res.ti[0];
         torque[i][1] += res.ti[1];
-        if (s == rig::WHEEL) {
+        if (PATCH && s == rig::WHEEL) {
           patch[0] = std::min(patch[0], std::max(x[i][0] - R, wx0));
           patch[1] = std::min(patch[1], -std::min(x[i][0] + R, wx1));
           patch[2] = std::min(patch[2], x[i][2] - R);
@@ -331,7 +346,7 @@ template <int DIM> void FixWheelTrack::contacts(bool update_history)
     }
   }
   MPI_Allreduce(local, rig.reactions.s, rig::Reactions::COUNT, MPI_DOUBLE, MPI_SUM, world);
-  if (DIM == 3) MPI_Allreduce(patch, rig.reactions.patch, 4, MPI_DOUBLE, MPI_MIN, world);
+  if (PATCH) MPI_Allreduce(patch, rig.reactions.patch, 4, MPI_DOUBLE, MPI_MIN, world);
   // a centre inside a surface has passed through it: the nearest face may now be the far
   // one, and the particle would be pushed out of the mould
   if (rig.reactions.s[rig::Reactions::INSIDE] > 0.0) {

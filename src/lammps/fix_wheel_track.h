@@ -54,7 +54,8 @@ class FixWheelTrack : public Fix {
   void init_walls();
   void set_geometry();
   void check_overlaps();
-  template <int DIM> void contacts(bool update_history);
+  void contacts_now(bool update_history);
+  template <int DIM, int NS> void contacts(bool update_history);
   void measure_gauges(double edges[2]);
   rig::LocalParticles particles() const;
 };

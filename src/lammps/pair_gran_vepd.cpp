@@ -23,6 +23,7 @@
 #include "vepd/stability.h"
 #include "vepd/timestep.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -275,6 +276,7 @@ void PairGranVepd::init_style()
   for (int i = 0; i < atom->nlocal; i++)
     local[atom->type[i]] = MAX(local[atom->type[i]], atom->radius[i]);
   MPI_Allreduce(local.data(), onerad.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  check_periodic_images();
 
   if (update->dt != dt_last) reset_dt();
   if (comm->me == 0) {
@@ -286,6 +288,26 @@ void PairGranVepd::init_style()
   }
   check_timestep();
   check_softening();
+}
+
+/* A periodic box must be longer than twice the largest reach of a contact (the ghost
+   cut-off: two largest radii and the skin): else a particle could touch two images of
+   another at once, and the one history that fix neigh/history keeps per partner ID would
+   serve both contacts (a thin periodic slice, fix wheel/track section yes). */
+void PairGranVepd::check_periodic_images()
+{
+  const double rmax = *std::max_element(onerad.begin(), onerad.end());
+  const double reach = 2.0 * rmax + neighbor->skin;
+  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
+  const int *periodic = domain->periodicity;
+  for (int k = 0; k < domain->dimension; k++)
+    if (periodic[k] && rmax > 0.0 && prd[k] <= 2.0 * reach)
+      error->all(FLERR,
+                 "Pair gran/vepd: the box is periodic along {} and {:.6g} m long, not longer than twice "
+                 "the reach of a contact (2 x ({:.6g} m, the largest diameter, + {:.6g} m skin) = {:.6g} m): a "
+                 "particle could touch two images of another, and their bond histories would mix; make the box "
+                 "longer than {:.6g} m along {} (or the particles smaller)",
+                 "xyz"[k], prd[k], 2.0 * rmax, neighbor->skin, 2.0 * reach, 2.0 * reach, "xyz"[k]);
 }
 
 namespace {

@@ -137,6 +137,7 @@ class PairGranVepd : public Pair {
   void build_categories();
   void follow_renumbering();
   void check_timestep();
+  void check_periodic_images();
   void check_packing_timestep(bool first);
   void report_packing_timestep(double stable, tagint tag_stable, double unstable, tagint tag_unstable,
                                bool first);

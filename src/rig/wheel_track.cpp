@@ -64,7 +64,7 @@ Keywords wheel_track_keywords(RigSettings& s) {
   k.add("wheel/x", 1, [&s](const Keywords& k, const Keywords::Values& v) { optional_list(k, "wheel/x", v, &s.wheel_x, 1); });
   k.add("wheel/y", 1, [&s](const Keywords& k, const Keywords::Values& v) { optional_list(k, "wheel/y", v, &s.wheel_y, 1); });
   k.add("load", 1, [&s](const Keywords& k, const Keywords::Values& v) {
-    s.load.load = positive(k, "load", v[0], s.dim == 3 ? " (the wheel's force, N)" : " (force per unit thickness, N/m)");
+    s.load.load = positive(k, "load", v[0], s.dim == 3 && !s.section ? " (the wheel's force, N)" : " (force per unit thickness, N/m)");
     s.user_load = true;
   });
   k.add("pressure", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.pressure = positive(k, "pressure", v[0], " (Pa)"), s.user_pressure = true; });
@@ -101,12 +101,22 @@ Keywords wheel_track_keywords(RigSettings& s) {
     s.overlap_tol = k.number("overlap/tol", v[0]);
     if (s.overlap_tol < 0.0) k.fail("overlap/tol = " + g6(s.overlap_tol) + " must be >= 0");
   });
+  k.add("section", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.section = k.choice("section", v[0], {"no", "yes"}) == 1; });
   k.add("full/wait", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.load.full_wait = positive(k, "full/wait", v[0]); });
   k.add("pulse", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.load.haversine = k.choice("pulse", v[0], {"square", "haversine"}) == 1; });
   return k;
 }
 
 void check(RigSettings& s, const Keywords& k) {
+  if (s.section) {
+    if (s.dim != 3)
+      k.fail("section yes puts the 2D rig on a 3D slice of spheres (periodic along z); in a 2D domain the rig "
+             "is the section already (omit section)");
+    if (s.user_thickness)
+      k.fail("thickness: with section yes the slab is the slice itself, the periodic box's z length (omit "
+             "thickness)");
+    s.dim = 2;  // the 2D section's rig (boxes, load per unit thickness), extruded along z
+  }
   if (s.dim == 2) {
     const char* key = s.user_pressure ? "pressure" : s.user_wheel_r ? "wheel/radius" : s.travel.set ? "travel" : nullptr;
     if (key)

@@ -25,6 +25,10 @@ struct Optional {
 
 struct RigSettings {
   int dim = 2;                // 3: the rolling wheel (issue 19); set by the adapter from the domain
+  // section yes (3D domain only): the 2D rig extruded along a periodic z, on a slice of
+  // spheres (issue 19's check of 3D against 2D); check() then sets dim = 2, the rig's
+  // geometry, and the adapter sets the thickness to the box's z length
+  bool section = false;
   bool confined = false;
   LoadSettings load;
   bool servo_control = true;  // false: the wheel never moves (control fixed)
@@ -81,7 +85,7 @@ double wheel_clearance_3d(const double p[3], double R, double wx0, double wx1, d
 // This rank's particles of the rig's group, as LAMMPS stores them (the adapter's view).
 struct LocalParticles {
   int n = 0;
-  int dim = 2;
+  int dim = 2;  // the rig's (RigSettings::dim): 2 for the section on a slice of spheres
   double* const* x = nullptr;
   const double* radius = nullptr;
   const int* mask = nullptr;

@@ -209,7 +209,8 @@ deck_error(wheel.error.pair_thickness in.wheel_pair "ERROR: Fix wheel/track: thi
 foreach(case properties masses determinism error_monotone error_duplicate error_top
              error_dmin error_below_threshold error_porosity error_porosity_packing
              error_porosity_loose error_box error_args error_gradation_file
-             3d_properties 3d_error_depth 3d_error_depth_2d 3d_error_porosity 3d_error_box)
+             3d_properties 3d_error_depth 3d_error_depth_2d 3d_error_porosity 3d_error_box
+             3d_error_periodic 3d_error_periodic_2d)
   deck_check(sample.${case} check_sample.py ${case} sample)
 endforeach()
 
@@ -225,6 +226,10 @@ deck_check(wheel3d.rolls check_wheel3d.py rolls mpi scene)
 deck_check(wheel3d.unconfined check_wheel3d.py unconfined scene)
 deck_check(wheel3d.viewers check_wheel3d.py viewers scene)
 deck_check(wheel3d.resume check_wheel3d.py resume scene)
+# the 2D rig on a thin periodic slice of spheres (fix wheel/track section yes, examples/slice_3d)
+deck_check(slice.runs check_slice.py runs mpi scene)
+deck_check(slice.unconfined check_slice.py unconfined scene)
+deck_check(slice.errors check_slice.py errors scene)
 
 # --- stability on stiff and extreme scenes (tools/stability_suite.py) ------------------
 deck_check(stability.suite check_stability.py suite stability)

@@ -326,6 +326,10 @@ CASES = {
                                              "rest with small overlaps needs 0.22 <= porosity <= 0.4 in 3D"),
     "3d_error_box": lambda a, c: _error(a, c, ["--dim", "3", "--depth", "0.01"],
                                         "the mould 60 x 30 x 10 mm is too small for the largest particle"),
+    "3d_error_periodic": lambda a, c: _error(a, c, ["--dim", "3", "--depth", "0.02", "--periodic-z"],
+                                             "--depth 20 mm is too short for a periodic slice: pair gran/vepd "
+                                             "needs a periodic length above twice a contact's reach, 2 x (13.2 mm"),
+    "3d_error_periodic_2d": lambda a, c: _error(a, c, ["--periodic-z"], "--periodic-z is for --dim 3"),
 
     "properties": properties,
     "masses": masses,

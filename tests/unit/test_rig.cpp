@@ -440,6 +440,26 @@ TEST(Keywords, TheThreeDimensionalRig) {
   EXPECT_EQ(parse_error_3d("travel -1"), "Fix wheel/track: travel = -1 must be >= 0");
 }
 
+// section yes: the 2D rig (boxes, a load per unit thickness) on a 3D slice; refused in
+// 2D, with thickness (the slice's is the box's), and with the rolling wheel's keywords.
+TEST(Keywords, TheSectionOnASlice) {
+  RigSettings s;
+  EXPECT_EQ(parse_error_3d("mode confined load 700 section yes", &s), "");
+  EXPECT_TRUE(s.section);
+  EXPECT_EQ(s.dim, 2);  // the rig's geometry: the 2D section's
+  EXPECT_DOUBLE_EQ(s.load.load, 700.0);
+  EXPECT_DOUBLE_EQ(s.pressure, 14000.0);  // unused: the 2D rig has no patch
+  EXPECT_EQ(surface_count(s.dim), static_cast<int>(NSURF_2D));
+  EXPECT_EQ(parse_error_3d("section no", &s), "");
+  EXPECT_EQ(s.dim, 3);
+  EXPECT_EQ(parse_error_3d("section yes thickness 0.03").rfind("Fix wheel/track: thickness: with section yes", 0), 0u);
+  EXPECT_EQ(parse_error_3d("section yes wheel/radius 0.1").rfind("Fix wheel/track: wheel/radius is a keyword of the 3D rig", 0), 0u);
+  EXPECT_EQ(parse_error_3d("section yes travel 0.1").rfind("Fix wheel/track: travel is a keyword of the 3D rig", 0), 0u);
+  EXPECT_EQ(parse_error_3d("section yes load 0"), "Fix wheel/track: load = 0 must be > 0 (force per unit thickness, N/m)");
+  EXPECT_EQ(parse_error("section yes").rfind("Fix wheel/track: section yes puts the 2D rig on a 3D slice", 0), 0u);
+  EXPECT_EQ(parse_error("section maybe"), "Fix wheel/track: section must be no or yes, not 'maybe'");
+}
+
 RigGeometry layout_3d(WheelTrack& r, double wheel_bottom) {
   const SampleExtent e{0.0, 0.04, 0.025, 0.0, 0.0, 0.06};
   const RigGeometry g = lay_out(r.settings, e);
