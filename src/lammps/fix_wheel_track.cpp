@@ -253,6 +253,7 @@ void FixWheelTrack::post_force(int /*vflag*/)
   rig.move_wheel(update->dt);
   contacts_now(true);
   const rig::StepEvents ev = rig.after_contacts(update->ntimestep, update->dt);
+  if (ev.spin_unstable) error->all(FLERR, rig::spin_unstable_error(rig, update->ntimestep, update->dt));
   if (ev.full) {
     measure_gauges(rig.gauge_ref);
     if (comm->me == 0) utils::logmesg(lmp, rig::full_load_message(rig, update->ntimestep));
@@ -342,7 +343,10 @@ template <int DIM, int NS> void FixWheelTrack::contacts(bool update_history)
           patch[3] = std::min(patch[3], -(x[i][2] + R));
         }
       }
-      rig::tally_reaction(s, res.f, std::max(res.k.kn, res.k.kt), local);
+      double arm[3] = {0.0, 0.0, 0.0};    // (the rolling wheel: the lever about its axle)
+      if (PATCH && s == rig::WHEEL)
+        for (int k = 0; k < 3; k++) arm[k] = sc.point[k] - surf[s]->centre()[k];
+      rig::tally_reaction(s, res.f, std::max(res.k.kn, res.k.kt), local, PATCH && s == rig::WHEEL ? arm : nullptr);
     }
   }
   MPI_Allreduce(local, rig.reactions.s, rig::Reactions::COUNT, MPI_DOUBLE, MPI_SUM, world);

@@ -109,6 +109,13 @@ std::string locked_force_warning(double largest, std::int64_t i, std::int64_t j,
          "packing times these stiffnesses give these forces), or check the load";
 }
 
+std::string spin_unstable_error(const WheelTrack& r, std::int64_t step, double dt) {
+  const double K = r.reactions.s[Reactions::WKR], I = r.settings.wheel_inertia;
+  return "Fix wheel/track: the free wheel (wheel/inertia " + g(I, 6) + " kg m^2) is too light for the time step " +
+         g(dt, 6) + " s at step " + std::to_string(step) + ": its contacts' stiffness about the axle, " + g(K, 6) +
+         " N m, needs dt < sqrt(I/K) = " + g(std::sqrt(I / K), 4) + " s; use a smaller time step or a heavier wheel";
+}
+
 std::string inside_error(std::int64_t tag, int surface, double overlap_radii, std::int64_t step) {
   return "Fix wheel/track: particle " + std::to_string(tag) + " has passed through " + surface_name(surface) +
          " (its centre is inside it, overlap " + g(overlap_radii, 4) + " radii) at step " + std::to_string(step) +

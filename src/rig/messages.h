@@ -29,6 +29,8 @@ std::string unfinished_full_load(const WheelTrack& r);
 // (the run would measure the packing's own relaxation, not the load's effect)
 std::string locked_force_warning(double largest, std::int64_t i, std::int64_t j, double load, double limit = 10.0);
 // a particle whose centre is inside a surface
+// 3D free wheel: dt^2 K / I > 1 (its spin update would not be stable)
+std::string spin_unstable_error(const WheelTrack& r, std::int64_t step, double dt);
 std::string inside_error(std::int64_t tag, int surface, double overlap_radii, std::int64_t step);
 // the geometry keywords of a command after read_restart; cmd: the command's settings
 std::string restart_geometry_warning(const RigSettings& cmd, const RigGeometry& from_file);

@@ -10,7 +10,7 @@ namespace rig {
 namespace {
 constexpr int RESTART_VERSION = 3;
 constexpr int RESTART_SIZE = 27;     // 2D
-constexpr int RESTART_SIZE_3D = 39;  // 3D: the 2D record and the stroke's state and rate
+constexpr int RESTART_SIZE_3D = 40;  // 3D: the 2D record, the stroke's state and rate, the free wheel's spin
 constexpr double kTwoPi = 6.283185307179586;
 
 std::string g6(double v) { return Keywords::str(v); }
@@ -101,6 +101,11 @@ Keywords wheel_track_keywords(RigSettings& s) {
     s.overlap_tol = k.number("overlap/tol", v[0]);
     if (s.overlap_tol < 0.0) k.fail("overlap/tol = " + g6(s.overlap_tol) + " must be >= 0");
   });
+  k.add("wheel/spin", 1, [&s](const Keywords& k, const Keywords::Values& v) {
+    s.free_spin = k.choice("wheel/spin", v[0], {"roll", "free"}) == 1;
+    s.user_spin = true;
+  });
+  k.add("wheel/inertia", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.wheel_inertia = positive(k, "wheel/inertia", v[0], " (kg m^2)"); });
   k.add("section", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.section = k.choice("section", v[0], {"no", "yes"}) == 1; });
   k.add("full/wait", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.load.full_wait = positive(k, "full/wait", v[0]); });
   k.add("pulse", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.load.haversine = k.choice("pulse", v[0], {"square", "haversine"}) == 1; });
@@ -118,7 +123,8 @@ void check(RigSettings& s, const Keywords& k) {
     s.dim = 2;  // the 2D section's rig (boxes, load per unit thickness), extruded along z
   }
   if (s.dim == 2) {
-    const char* key = s.user_pressure ? "pressure" : s.user_wheel_r ? "wheel/radius" : s.travel.set ? "travel" : nullptr;
+    const char* key = s.user_pressure ? "pressure" : s.user_wheel_r ? "wheel/radius" : s.travel.set ? "travel"
+        : s.user_spin ? "wheel/spin" : s.wheel_inertia > 0.0 ? "wheel/inertia" : nullptr;
     if (key)
       k.fail(std::string(key) + " is a keyword of the 3D rig (the rolling wheel); the 2D rig's wheel is a "
              "rectangle (wheel/width, wheel/height) with a load per unit thickness (load, N/m)");
@@ -131,6 +137,11 @@ void check(RigSettings& s, const Keywords& k) {
     if (s.load.cyclic)
       k.fail("loading cyclic is the 2D rig's pass pulses; the 3D wheel rolls back and forth under a static "
              "load (passes/min sets its speed)");
+    if (s.free_spin && !(s.wheel_inertia > 0.0))
+      k.fail("wheel/spin free needs wheel/inertia I (kg m^2, about the axle)");
+    if (!s.free_spin && s.wheel_inertia > 0.0)
+      k.fail("wheel/inertia is the free wheel's: give wheel/spin free (a wheel rolling without slip has its "
+             "spin set by its speed)");
     if (s.user_load && s.user_pressure)
       k.fail("give either load (the wheel's force, N) or pressure (the mean pressure on the measured contact "
              "patch, Pa), not both");
@@ -151,7 +162,7 @@ const char* surface_name(int s) {
   return s >= 0 && s < NSURF ? names[s] : "?";
 }
 
-void tally_reaction(int surface, const double f[3], double kmax, double* r) {
+void tally_reaction(int surface, const double f[3], double kmax, double* r, const double* arm) {
   switch (surface) {
     case PLATE:
       r[Reactions::PFY] += f[1];
@@ -169,6 +180,10 @@ void tally_reaction(int surface, const double f[3], double kmax, double* r) {
       r[Reactions::WFZ] -= f[2];
       r[Reactions::WN] += 1.0;
       r[Reactions::KC] += kmax;
+      if (arm) {  // the torque on the wheel (-f at the contact point) about its axle, x
+        r[Reactions::WTX] -= arm[1] * f[2] - arm[2] * f[1];
+        r[Reactions::WKR] += kmax * (arm[1] * arm[1] + arm[2] * arm[2]);
+      }
       break;
     case END_LO:
     case END_HI:
@@ -215,7 +230,7 @@ const std::array<OutputName, NOUT>& output_names() {
       {"confined", "1 if confined (walls present), else 0"},
       {"wheel_z", "3D: the wheel's axis along the travel (m)"},
       {"wheel_vz", "3D: the wheel's velocity along the travel (m/s)"},
-      {"wheel_omega", "3D: the wheel's spin about its axis, rolling without slip (rad/s)"},
+      {"wheel_omega", "3D: the wheel's spin about its axis: v_z / R rolling without slip, or the free wheel's (rad/s)"},
       {"rut_mid", "3D: rut depth at the middle station, since the wheel's first pass over it (m)"},
       {"mid_passes", "3D: passes over the middle station"},
       {"wheel_fz", "3D: force the sample exerts on the wheel along the travel (N)"},
@@ -224,6 +239,7 @@ const std::array<OutputName, NOUT>& output_names() {
       {"patch_area", "3D: the wheel's contact patch: its extents across and along the travel (m^2)"},
       {"patch_pressure", "3D: the wheel's force over its contact patch (Pa)"},
       {"wheel_radius", "3D: the wheel's radius (m)"},
+      {"wheel_torque", "3D: the contacts' torque on the wheel about its axle, x (N m)"},
   }};
   return names;
 }
@@ -407,7 +423,7 @@ void WheelTrack::place_surfaces_3d() {
   }
   const double c[3] = {g.wheel_x, axis_y(), wheel_z};
   const double V[3] = {0.0, settings.servo_control ? wheel_v : 0.0, wheel_vz};
-  const double W[3] = {wheel_vz / g.wheel_r, 0.0, 0.0};  // rolling without slip
+  const double W[3] = {spin(), 0.0, 0.0};  // rolling without slip, or the free wheel's
   surfaces_[WHEEL]->move_to(c);
   surfaces_[WHEEL]->set_velocity(V);
   surfaces_[WHEEL]->set_spin(W);
@@ -473,6 +489,13 @@ StepEvents WheelTrack::after_contacts(std::int64_t step, double dt) {
     t_full = clock.t;
     ev.full = true;
   }
+  if (settings.dim == 3 && settings.free_spin) {
+    // the free wheel: I dw/dt = the contacts' torque, explicit (stable for dt^2 K / I < 4,
+    // K = the contacts' rotational stiffness; refused above 1, a margin for K's growth)
+    const double I = settings.wheel_inertia;
+    ev.spin_unstable = dt * dt * r[Reactions::WKR] > I;
+    wheel_omega += dt * r[Reactions::WTX] / I;
+  }
   if (settings.dim == 3 && full) {
     // the middle station: the wheel's axis crossed it in this step (the device's reading)
     const double zm = geometry.wheel_zmid, z_prev = wheel_z_last;
@@ -531,7 +554,7 @@ double WheelTrack::output(int n, const double gauge_now[2]) const {
     case CONFINED: return settings.confined ? 1.0 : 0.0;
     case WHEEL_Z: return wheel_z;
     case WHEEL_VZ: return wheel_vz;
-    case WHEEL_OMEGA: return settings.dim == 3 && geometry_set ? wheel_vz / g.wheel_r : 0.0;
+    case WHEEL_OMEGA: return settings.dim == 3 && geometry_set ? spin() : 0.0;
     case RUT_MID: return mid_passes > 0.0 ? y_mid_first - y_mid_last : 0.0;
     case MID_PASSES: return mid_passes;
     case WHEEL_FZ: return r[Reactions::WFZ];
@@ -540,6 +563,7 @@ double WheelTrack::output(int n, const double gauge_now[2]) const {
     case PATCH_AREA: return patch_area();
     case PATCH_PRESSURE: return patch_area() > 0.0 ? r[Reactions::WFY] / patch_area() : 0.0;
     case WHEEL_R: return settings.dim == 3 ? g.wheel_r : 0.0;
+    case WHEEL_TORQUE: return r[Reactions::WTX];
     default: break;
   }
   if (!geometry_set) return 0.0;  // the fixed geometry: 0 until the first set-up placed it
@@ -570,7 +594,8 @@ std::vector<double> WheelTrack::pack() const {
           clock.dt_base};
   if (three)  // the 2D record, then the stroke's geometry and state
     list.insert(list.end(), {g.sample_zlo, g.sample_zhi, g.wheel_zmid, g.travel, g.wheel_r, wheel_z, wheel_vz,
-                             t_full, mid_passes, y_mid_first, y_mid_last, settings.load.passes_per_min});
+                             t_full, mid_passes, y_mid_first, y_mid_last, settings.load.passes_per_min,
+                             wheel_omega});
   return list;
 }
 
@@ -620,6 +645,7 @@ bool WheelTrack::unpack(const double* list) {
                          ": the rolling wheel would jump along its stroke; give passes/min " + num(ppm) +
                          " to go on (or start again from the data file)");
     }
+    wheel_omega = list[m++];
   }
   surfaces_.clear();  // rebuilt from the restored geometry
   if (geometry_set) place_wheel();

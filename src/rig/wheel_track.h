@@ -45,6 +45,10 @@ struct RigSettings {
   Optional travel;
   double pressure = 14000.0;  // the 2D model's 700 N/m over its 50 mm wheel (our estimate)
   bool user_load = false, user_pressure = false, user_wheel_r = false;
+  // 3D: the wheel's spin; rolling without slip (omega = v_z / R) by default, or free: a
+  // wheel of inertia I (kg m^2) about its axle turned by its contacts' torque
+  bool free_spin = false, user_spin = false;
+  double wheel_inertia = 0.0;
   // geometry keywords (unset: from the atoms at the first set-up)
   Optional sample[3], plate_y, plate_w, walls[2], wheel_x, wheel_y, gauge_y;
   bool any_geometry() const;
@@ -109,7 +113,9 @@ void local_outline(const LocalParticles& p, double gy, double band, double lo[2]
 // The reactions of one step, summed over the atoms (identical on every rank after the
 // adapter's sum); forces on the slab of thickness t.
 struct Reactions {
-  enum { WFY = 0, WFX, WN, KC, LFX, RFX, WALLFY, PFY, PN, WALLN, INSIDE, WFZ, ELO, EHI, ENDN, COUNT };
+  // (3D: WTX the contacts' torque on the wheel about its axle, WKR their rotational
+  // stiffness about it, sum of kmax |arm|^2, for the free wheel's stability)
+  enum { WFY = 0, WFX, WN, KC, LFX, RFX, WALLFY, PFY, PN, WALLN, INSIDE, WFZ, ELO, EHI, ENDN, WTX, WKR, COUNT };
   double s[COUNT] = {};
   // 3D: the wheel's contact patch, {min x, -max x, min z, -max z} of the touching spheres'
   // extents within the wheel's width (MIN over the ranks; +inf without contact)
@@ -122,8 +128,9 @@ enum SurfaceId { PLATE = 0, LEFT = 1, RIGHT = 2, WHEEL = 3, END_LO = 4, END_HI =
 inline int surface_count(int dim) { return dim == 3 ? NSURF : NSURF_2D; }
 const char* surface_name(int s);  // "the bottom plate", ...
 // Add one contact's reaction: f = the force on the particle, kmax = max(kn, kt) of the
-// contact (the servo's K_c bounds the wheel's vertical stiffness by it).
-void tally_reaction(int surface, const double f[3], double kmax, double* sums);
+// contact (the servo's K_c bounds the wheel's vertical stiffness by it); arm (3D wheel):
+// the contact point minus the wheel's axis centre, for the torque about the axle.
+void tally_reaction(int surface, const double f[3], double kmax, double* sums, const double* arm = nullptr);
 
 // The global outputs, by name (f_ID[n] is output n - 1); see docs/commands/fix_wheel_track.md.
 // The order is fixed: append new outputs at the end.
@@ -134,7 +141,7 @@ enum Output {
   PLATE_Y, PLATE_XLO, PLATE_XHI, WALL_XLO, WALL_XHI, WHEEL_XLO, WHEEL_XHI, WHEEL_H, CONFINED,
   // 3D (0 in 2D)
   WHEEL_Z, WHEEL_VZ, WHEEL_OMEGA, RUT_MID, MID_PASSES, WHEEL_FZ, END_LO_FZ, END_HI_FZ, PATCH_AREA,
-  PATCH_PRESSURE, WHEEL_R,
+  PATCH_PRESSURE, WHEEL_R, WHEEL_TORQUE,
   NOUT
 };
 struct OutputName {
@@ -155,6 +162,8 @@ struct StepEvents {
   // started: the first contact; full: the full-load event; carried / lagging: the wheel
   // has come to carry (1 - full/tol) of the full load, or has not by full/wait
   bool started = false, full = false, carried = false, lagging = false;
+  // 3D free wheel: dt^2 K / I > 1 (its explicit spin update would not be stable)
+  bool spin_unstable = false;
 };
 
 class WheelTrack {
@@ -179,6 +188,7 @@ class WheelTrack {
   // the latest (the device's rut depth)
   double wheel_z = 0.0, wheel_vz = 0.0, t_full = 0.0, wheel_z_last = 0.0;
   double mid_passes = 0.0, y_mid_first = 0.0, y_mid_last = 0.0;
+  double wheel_omega = 0.0;  // 3D free wheel: its spin about the axle (x), rad/s
 
   int dim() const { return settings.dim; }
   int nsurf() const { return surface_count(settings.dim); }
@@ -189,6 +199,8 @@ class WheelTrack {
   double force_scale() const { return settings.dim == 3 ? 1.0 : settings.thickness; }
   // 3D: the wheel's axis height and the stroke's position, velocity at loading time t
   double axis_y() const { return wheel_y + geometry.wheel_r; }
+  // 3D: the wheel's spin about x: v_z / R rolling without slip, else the free wheel's
+  double spin() const { return settings.free_spin ? wheel_omega : wheel_vz / geometry.wheel_r; }
   void stroke(double t, double& z, double& vz) const;
   double patch_area() const;
   // equivalent passes: 2D the load program's; 3D two per cycle of the stroke since the event

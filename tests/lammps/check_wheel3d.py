@@ -30,11 +30,11 @@ def make_slab(args, work):
     return slab
 
 
-def run_demo(args, work, np, slab, prefix, extra=(), scene="confined_3d", time="0.1"):
+def run_demo(args, work, np, slab, prefix, extra=(), scene="confined_3d", time="0.1", every="100"):
     cmd = [] if np == 1 else lmptest.mpi_prefix(args.mpiexec, np)
     cmd += [*lmptest.shlex.split(args.lmp), "-in", f"in.{scene}", "-var", "sample", slab, "-var", "time", time,
             "-var", "travel", str(TRAVEL), "-var", "width", str(WIDTH), "-var", "cpm", str(CPM),
-            "-var", "every", "100", "-var", "prefix", os.path.join(work, prefix),
+            "-var", "every", every, "-var", "prefix", os.path.join(work, prefix),
             "-log", os.path.join(work, prefix + ".log"), "-screen", "none", "-nocite", *extra]
     r = subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", scene), capture_output=True, text=True,
                        timeout=900)
@@ -203,7 +203,47 @@ def resume(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
-CASES = {"rolls": rolls, "unconfined": unconfined, "viewers": viewers, "resume": resume}
+def free(args, c):
+    """The free wheel (-var spin free): I (w_n - w_n-1) = dt T_n every step, the torque
+    driving the spin towards rolling (T of the sign of the tread's slip v_z - w R where
+    the wheel slides), and a wheel too light for the time step refused."""
+    work = tempfile.mkdtemp(prefix="asphalt-wheel3d-free-")
+    slab = make_slab(args, work)
+    inertia = 0.01
+    s, log = run_demo(args, work, 1, slab, "free", time="0.05",
+                      extra=("-var", "spin", "free", "-var", "inertia", str(inertia)), every="1")
+    m = re.search(r"^time step: .* = (\S+) s", log, re.M)
+    dt = float(m.group(1)) if m else float("nan")
+    n = len(s["step"])
+    c.true(f"a row per step ({n})", n > 500 and all(b - a == 1 for a, b in zip(s["step"], s["step"][1:])))
+    w, T, vz = s["wheel_omega"], s["wheel_torque"], s["wheel_vz"]
+    scale = max(abs(dt * t / inertia) for t in T)
+    worst = max(abs((w[i] - w[i - 1]) - dt * T[i] / inertia) for i in range(1, n))
+    c.true(f"I dw = dt T each step ({worst:.3g} rad/s of steps up to {scale:.3g})", scale > 0 and worst <= 1e-8 * scale)
+    slip = [vz[i] - w[i] * RADIUS for i in range(n)]
+    big = max(abs(x) for x in slip)
+    sliding = [i for i in range(n) if abs(slip[i]) > 0.1 * big]
+    agree = sum(1 for i in sliding if T[i] * slip[i] > 0)
+    c.true(f"the torque turns the wheel towards rolling where it slides ({agree} of {len(sliding)} rows)",
+           len(sliding) > 100 and agree >= 0.9 * len(sliding))
+    c.true("the wheel spins up", max(abs(x) for x in w) > 0.0)
+    # far too light: dt^2 K / I > 1 at the first contact
+    cmd = [*lmptest.shlex.split(args.lmp), "-in", "in.confined_3d", "-var", "sample", slab, "-var", "time", "0.05",
+           "-var", "travel", str(TRAVEL), "-var", "width", str(WIDTH), "-var", "spin", "free", "-var", "inertia",
+           "1e-15", "-var", "prefix", os.path.join(work, "light"), "-log", os.path.join(work, "light.log"),
+           "-screen", "none", "-nocite"]
+    r = subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", "confined_3d"), capture_output=True, text=True,
+                       timeout=300)
+    with open(os.path.join(work, "light.log")) as f:
+        out = f.read()
+    c.true("a free wheel too light for the time step is refused",
+           r.returncode != 0 and "ERROR: Fix wheel/track: the free wheel (wheel/inertia 1e-15 kg m^2) is too light "
+           "for the time step" in out)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {"rolls": rolls, "unconfined": unconfined, "viewers": viewers, "resume": resume, "free": free}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()

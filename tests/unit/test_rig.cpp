@@ -571,11 +571,13 @@ TEST(WheelTrack, ThreeDimensionalRestartRoundTrip) {
   a.clock.advance(5000);
   a.full = true, a.t_full = 0.1, a.mid_passes = 3, a.y_mid_first = 0.0259, a.y_mid_last = 0.0255;
   a.move_wheel(1e-4);
+  a.wheel_omega = 0.37;  // a free wheel's spin goes into the record
   const std::vector<double> rec = a.pack();
-  EXPECT_EQ(rec.size(), 39u);
+  EXPECT_EQ(rec.size(), 40u);
   WheelTrack b(st);
   EXPECT_TRUE(b.unpack(rec.data()));
   EXPECT_EQ(b.pack(), rec);
+  EXPECT_DOUBLE_EQ(b.wheel_omega, 0.37);
   const double none[2] = {0.0, 0.0};
   for (int n = 0; n < NOUT; n++) EXPECT_DOUBLE_EQ(b.output(n, none), a.output(n, none)) << output_names()[n].name;
   EXPECT_NEAR(b.output(RUT_MID, none), 0.0004, 1e-15);
@@ -593,6 +595,73 @@ TEST(WheelTrack, ThreeDimensionalRestartRoundTrip) {
     EXPECT_NE(std::string(e.what()).find("passes/min = 60 differs from the restart file's 53"), std::string::npos)
         << e.what();
   }
+}
+
+// The free wheel (wheel/spin free): I dw/dt = the contacts' torque about the axle, the
+// wheel's tread then moving at V + Omega x (p - c) with its own spin; the spin update
+// refused when dt^2 K / I > 1; its keywords refused in 2D and without each other.
+TEST(WheelTrack, FreeWheelSpinsUnderTheContactsTorque) {
+  RigSettings st;
+  st.dim = 3;
+  st.wheel_w = 0.02;
+  st.travel = {true, 0.04};
+  st.free_spin = true;
+  st.wheel_inertia = 0.5;
+  WheelTrack r(st);
+  layout_3d(r, 0.026);
+  // one contact at the wheel's bottom: +z on the particle, so -z on the wheel's bottom;
+  // about x that is arm_y (-f_z) = (-R)(-2) = +2R, a spin whose bottom moves to -z
+  const double f[3] = {0.0, 0.0, 2.0}, arm[3] = {0.0, -st.wheel_r, 0.0};
+  const double dt = 1e-3;
+  double* sums = r.reactions.s;
+  for (int k = 0; k < Reactions::COUNT; ++k) sums[k] = 0.0;
+  tally_reaction(WHEEL, f, 1000.0, sums, arm);
+  EXPECT_DOUBLE_EQ(sums[Reactions::WTX], st.wheel_r * 2.0);
+  EXPECT_DOUBLE_EQ(sums[Reactions::WKR], 1000.0 * st.wheel_r * st.wheel_r);
+  const double none[2] = {0.0, 0.0};
+  for (int n = 1; n <= 10; ++n) {
+    const StepEvents ev = r.after_contacts(n, dt);
+    EXPECT_FALSE(ev.spin_unstable);
+    EXPECT_NEAR(r.spin(), n * dt * (st.wheel_r * 2.0) / st.wheel_inertia, 1e-15);
+  }
+  EXPECT_DOUBLE_EQ(r.output(WHEEL_OMEGA, none), r.spin());
+  EXPECT_DOUBLE_EQ(r.output(WHEEL_TORQUE, none), st.wheel_r * 2.0);
+  // the tread's velocity at the bottom: v_z - omega R (the wheel has not moved along z)
+  r.move_wheel(dt);
+  double v[3];
+  const double* c = r.surfaces()[WHEEL]->centre();
+  const double bottom[3] = {c[0], c[1] - st.wheel_r, c[2]};
+  r.surfaces()[WHEEL]->velocity_at(bottom, v);
+  EXPECT_NEAR(v[2], r.wheel_vz - r.spin() * st.wheel_r, 1e-15);
+  EXPECT_LT(v[2], 0.0);  // its bottom dragged along the push on it, -z
+  // stiff contacts for this inertia and step: dt^2 K / I > 1 is refused
+  sums[Reactions::WKR] = 1.01 * st.wheel_inertia / (dt * dt);
+  EXPECT_TRUE(r.after_contacts(11, dt).spin_unstable);
+  // rolling without slip: omega = v_z / R, whatever the torque
+  RigSettings roll = st;
+  roll.free_spin = false;
+  roll.wheel_inertia = 0.0;
+  WheelTrack w(roll);
+  layout_3d(w, 0.026);
+  w.wheel_vz = 0.05;
+  for (int k = 0; k < Reactions::COUNT; ++k) w.reactions.s[k] = 0.0;
+  w.reactions.s[Reactions::WTX] = 5.0;
+  w.after_contacts(1, dt);
+  EXPECT_DOUBLE_EQ(w.spin(), 0.05 / st.wheel_r);
+}
+
+TEST(Keywords, TheFreeWheel) {
+  RigSettings s;
+  EXPECT_EQ(parse_error_3d("wheel/spin free wheel/inertia 0.01", &s), "");
+  EXPECT_TRUE(s.free_spin);
+  EXPECT_DOUBLE_EQ(s.wheel_inertia, 0.01);
+  EXPECT_EQ(parse_error_3d("wheel/spin roll", &s), "");
+  EXPECT_FALSE(s.free_spin);
+  EXPECT_EQ(parse_error_3d("wheel/spin free").rfind("Fix wheel/track: wheel/spin free needs wheel/inertia", 0), 0u);
+  EXPECT_EQ(parse_error_3d("wheel/inertia 0.01").rfind("Fix wheel/track: wheel/inertia is the free wheel's", 0), 0u);
+  EXPECT_EQ(parse_error_3d("wheel/spin free wheel/inertia 0"), "Fix wheel/track: wheel/inertia = 0 must be > 0 (kg m^2)");
+  EXPECT_EQ(parse_error_3d("wheel/spin slide"), "Fix wheel/track: wheel/spin must be roll or free, not 'slide'");
+  EXPECT_EQ(parse_error("wheel/spin free wheel/inertia 0.01").rfind("Fix wheel/track: wheel/spin is a keyword of the 3D rig", 0), 0u);
 }
 
 TEST(Geometry, DefaultsAndErrors) {
