@@ -11,6 +11,12 @@ error against run time.
 
   accuracy_study.py --sample FILE [--scene confined] [--time 20]
                     [--ladder 1:0.5c,100:0.5c,1e4:0.5c,1e4:0.9c] [--out study]
+                    [--var NAME VALUE ...]
+
+The 3D scenes (--scene confined_3d, unconfined_3d: the rolling wheel) read PREFIX.rut3d.dat
+and compare, besides the rut-depth history, the device's reading: the rut depth at the
+middle station after each of the wheel's crossings (its per-pass rut depth).  --var passes
+further deck variables (the 3D demo slab's travel, width).
 
 A ladder entry is mscale:dt, dt in seconds or as a fraction of the critical estimate
 ("0.5c"): the packing's guaranteed-stable time step that pair gran/vepd prints at
@@ -31,9 +37,17 @@ import asphalt_io
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+def table_path(scene, prefix):
+    """The run's table: PREFIX.rut3d.dat of the 3D decks, PREFIX.rut.dat of the 2D ones."""
+    return prefix + (".rut3d.dat" if scene.endswith("_3d") else ".rut.dat")
+
+
+DECK_VARS = []    # --var NAME VALUE pairs, for every run
+
+
 def deck_cmd(lmp, scene, sample, t_load, mscale, dt, prefix, every, loading="static"):
     return [*lmp.split(), "-in", f"in.{scene}", "-var", "sample", os.path.abspath(sample),
-            "-var", "loading", loading,
+            "-var", "loading", loading, *[w for nv in DECK_VARS for w in ("-var", *nv)],
             "-var", "time", repr(t_load), "-var", "mscale", repr(mscale), "-var", "dt", repr(dt),
             "-var", "every", str(every), "-var", "prefix", os.path.abspath(prefix),
             "-log", os.path.abspath(prefix) + ".log", "-screen", "none", "-nocite"]
@@ -54,7 +68,7 @@ def critical(lmp, examples, scene, sample, mscale, work):
 def run(lmp, examples, scene, sample, t_load, mscale, dt, prefix, reuse, rows=400, loading="static"):
     """Wall time and rut.dat of one run.  reuse: a complete PREFIX.rut.dat of an earlier
     study is taken as it is, with its last CPU time as the wall time."""
-    path = prefix + ".rut.dat"
+    path = table_path(scene, prefix)
     every = max(1, int(round(t_load / dt / rows)))
     if reuse and os.path.exists(path):
         d = asphalt_io.read_table(path)
@@ -90,9 +104,19 @@ def errors(ref, d, scene, loading="static"):
            "intact": int(d["intact"][-1] - ref["intact"][-1])}
     if scene.startswith("confined"):
         a, b = ref["wall_left"][-1] - ref["wall_right"][-1], d["wall_left"][-1] - d["wall_right"][-1]
-    else:
+    elif "lateral_left" in ref:
         a, b = ref["lateral_left"][-1] + ref["lateral_right"][-1], d["lateral_left"][-1] + d["lateral_right"][-1]
+    else:    # (the 3D table has no lateral gauges)
+        a = b = 0.0
     out["side"] = float((b - a) / a) if a else 0.0
+    if "mid_passes" in ref:
+        # 3D: the device's reading, the rut depth at the middle station after each crossing
+        r_ref, r_run = mid_station(ref), mid_station(d)
+        n = min(len(r_ref), len(r_run))
+        if n:
+            s = abs(r_ref[n - 1]) or 1.0
+            out["mid_max"] = float(max(abs(r_run[k] - r_ref[k]) for k in range(n)) / s)
+            out["mid_passes"] = n
     if loading == "cyclic":
         # cyclic: the rut depth under each pass's peak load (tools/study_tables.py), per pass
         import study_tables
@@ -103,6 +127,16 @@ def errors(ref, d, scene, loading="static"):
             s = abs(p_ref[common[-1]]) or 1.0
             out["peak_max"] = float(max(abs(p_run[n] - p_ref[n]) for n in common) / s)
             out["peak_passes"] = len(common)
+    return out
+
+
+def mid_station(d):
+    """The rut depth at the middle station after the 1st, 2nd, ... crossing (3D tables):
+    rut_mid on the first row that counts that many crossings."""
+    out = []
+    for k, r in zip(d["mid_passes"], d["rut_mid"]):
+        while len(out) < int(k):
+            out.append(float(r))
     return out
 
 
@@ -146,7 +180,7 @@ def physics_of(prefix, law_given=None):
     deck's last line in its log (or law_given, for runs of a deck that did not print it)
     and its manifest (tools/expected_error.py quotes a study only for runs of the same)."""
     with open(prefix + ".log") as f:
-        m = re.search(r"^wheel-tracking run done: .*contact law version (\d+)", f.read(), re.M)
+        m = re.search(r"^(?:3D )?wheel-tracking run done: .*contact law version (\d+)", f.read(), re.M)
     with open(prefix + ".manifest.json") as f:
         manifest = json.load(f)
     gravity, params_sha = manifest["numerics"]["gravity"], manifest["parameter_file"]["sha256"]
@@ -176,7 +210,10 @@ def main(argv=None):
     p.add_argument("--law-version", type=int, default=None,
                    help="the contact law of reused runs whose deck did not print it (compute pair gran/vepd [3])")
     p.add_argument("--replot", default=None, help="only redraw the PNG of a study's JSON file (to --out.png)")
+    p.add_argument("--var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"),
+                   help="a further deck variable for every run (repeatable)")
     a = p.parse_args(argv)
+    DECK_VARS[:] = a.var
     asphalt_io.output_path(a.out + ".json", "--out")    # before hours of runs
     if a.replot:
         with open(a.replot) as f:
@@ -214,6 +251,12 @@ def main(argv=None):
         lines.append(f"| {r['mscale']:g} | {r['dt']:.3g} | {fr} | {r['wall']:.1f} | {cpu} | {cost[0] / c:.1f} | "
                      f"{100 * r['rut_max']:.2f} % | {100 * r['rut_max_late']:.2f} % | {100 * r['rut_rms']:.2f} % | "
                      f"{100 * r['rut_end']:+.2f} % | {r['intact']:+d} | {100 * r['side']:+.2f} % |")
+    if any("mid_max" in r for r in table):
+        lines += ["", "3D: the rut depth at the middle station after each crossing against the reference's, "
+                  "largest difference over the crossings (relative to the reference's last)", "",
+                  "| density scaling | crossings compared | middle-station rut error max |", "|---|---|---|"]
+        lines += [f"| {r['mscale']:g} | {r.get('mid_passes', 0)} | {100 * r['mid_max']:.2f} % |" if "mid_max" in r
+                  else f"| {r['mscale']:g} | 0 | – |" for r in table]
     if any("peak_max" in r for r in table):
         lines += ["", "Cyclic: the rut depth under each pass's peak load against the reference's, largest "
                   "difference over the passes (relative to the reference's last peak)", "",

@@ -152,6 +152,9 @@ def report(a):
             f"({100 * row['rut_max_late']:.2g} % after the first 10 %, {100 * row['rut_rms']:.2g} % RMS, "
             f"{100 * row['rut_end']:+.2g} % at the end), intact bonds {row['intact']:+d} "
             f"({how}; study: {where})")
+    if "mid_max" in row:
+        line += (f"; rut depth at the middle station within {100 * row['mid_max']:.2g} % over "
+                 f"{row['mid_passes']} crossing(s)")
     if a.time is not None and a.time > 1.5 * study["time"]:
         line += f"; this run loaded for {a.time:g} s, the study for {study['time']:g} s: extrapolated"
     return line

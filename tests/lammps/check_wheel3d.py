@@ -4,6 +4,7 @@ z(t) = z_mid - A cos(2 pi f (t - t_full)) from the low end once the load is full
 without slip (omega = v_z / R), count its passes over the middle station, carry the mean
 pressure on its measured contact patch, and 2 ranks must give the same history."""
 
+import json
 import math
 import os
 import re
@@ -53,6 +54,16 @@ def rolls(args, c):
     m = re.search(r"full load: the wheel carries .* \(loading time (\S+) s\)", log)
     c.true("the full-load event is reported", m is not None)
     t_full = float(m.group(1)) if m else 0.0
+    # the run's manifest and, at its end, its expected error and contact-law version
+    with open(os.path.join(work, "serial.manifest.json")) as fm:
+        manifest = json.load(fm)
+    c.true("the manifest records the 3D scene and the slab's hash",
+           manifest["numerics"].get("scene") == "confined_3d" and len(manifest["sample"]["sha256"]) == 64)
+    c.true("the end prints the expected error of the 3D settings",
+           re.search(r"^expected error \(docs/accuracy.md\): density scaling 1000, .*(3D, rolling wheel|within)",
+                     log, re.M) is not None)
+    c.true("the end line gives the contact-law version",
+           re.search(r"^3D wheel-tracking run done: .*contact law version \d+", log, re.M) is not None)
     zmid, A, f = 0.5 * D, 0.5 * TRAVEL, CPM / 60.0
     n = len(s["step"])
     c.true(f"rows written ({n})", n >= 20)

@@ -137,4 +137,22 @@ with tempfile.TemporaryDirectory() as d:
     check("cyclic: a studied run without a per-pass error: no estimate", "no estimate" in o)
     o = run_cyclic(10, os.path.join(d, "missing_cyclic.json"))
     check("cyclic: no cyclic study: says so", "no study for scene confined with cyclic loading" in o)
+    # 3D (the rolling wheel): the study of <scene>_3d.json, with the middle station's per-crossing error;
+    # the slice (section yes) without a study says so
+    s3 = dict(study, scene="confined_3d", runs=[dict(row(10, 0.5, 0.0), mid_max=0.0, mid_passes=2),
+                                                dict(row(1000, 0.5, 0.02), mid_max=0.004, mid_passes=2)])
+    with open(os.path.join(d, "confined_3d.json"), "w") as f:
+        json.dump(s3, f)
+
+    def run_geometry(geometry, study_path=None):
+        cmd = [sys.executable, TOOL, "--scene", "confined", "--geometry", geometry, "--mscale", "1000", "--dt", "0.5",
+               "--critical", "1"] + (["--study", study_path] if study_path else [])
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        check(f"{geometry}: exit 0 ({r.stderr.strip()})", r.returncode == 0)
+        return r.stdout
+    o = run_geometry("3d", os.path.join(d, "confined_3d.json"))
+    check(f"3D: the rut error and the middle station's ({o.strip()[-140:]})",
+          "within 2 %" in o and "middle station within 0.4 % over 2 crossing(s)" in o)
+    o = run_geometry("slice", os.path.join(d, "missing_slice.json"))
+    check("the slice without a study: says so", "no study for scene confined (3D slice)" in o and "no estimate" in o)
 check.finish()
