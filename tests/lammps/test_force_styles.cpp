@@ -160,20 +160,30 @@ class ForceStyle : public ::testing::TestWithParam<Case> {
     integrator(dim);
     rig();
   }
-  // the rig takes the parameter file, the materials and the thickness from the pair
+  // the rig takes the parameter file, the materials and the thickness from the pair; in 3D
+  // the rolling wheel, a free one, on a fast stroke (it moves along z within the run)
   void rig()
   {
     if (!GetParam().rig) return;
-    cmd("fix rig all wheel/track mode confined wheel/width 0.002 load 50 ramp 0 servo 0.2 1.0");
+    if (GetParam().dim == 2)
+      cmd("fix rig all wheel/track mode confined wheel/width 0.002 load 50 ramp 0 servo 0.2 1.0");
+    else
+      cmd("fix rig all wheel/track mode confined wheel/width 0.002 wheel/radius 0.01 travel 0.002 "
+          "passes/min 120000 load 0.5 ramp 0 servo 0.2 1.0 wheel/spin free wheel/inertia 1e-7");
     cmd("fix_modify rig energy no");
   }
   std::vector<double> rig_outputs()
   {
     if (!GetParam().rig) return {0.0};
+    std::vector<std::string> names = {"wheel_force", "plate_force", "wall_left", "wall_right", "wheel_y",
+                                      "wheel_contacts"};
+    if (GetParam().dim == 3)
+      for (const char *n : {"wheel_z", "wheel_omega", "wheel_torque", "patch_area", "end_lo", "end_hi"})
+        names.push_back(n);
     std::vector<double> out;
-    for (const char *name : {"wheel_force", "plate_force", "wall_left", "wall_right", "wheel_y", "wheel_contacts"})
+    for (const std::string &name : names)
       out.push_back(lmp->input->variable->compute_equal(lmp->input->variable->find(
-          const_cast<char *>(fmt::format("rig_{}", name).c_str()))));
+          const_cast<char *>(("rig_" + name).c_str()))));
     return out;
   }
   // after read_restart the pair style and its settings come from the file (and its
@@ -334,7 +344,8 @@ TEST_P(PairSingle, AddsUpToTheForces)
 
 const auto case_name = [](const ::testing::TestParamInfo<Case> &p) { return p.param.name; };
 INSTANTIATE_TEST_SUITE_P(Packings, ForceStyle,
-                         ::testing::Values(Case{"bonded_2d", 2}, Case{"bonded_3d", 3}, Case{"rig_2d", 2, true}),
+                         ::testing::Values(Case{"bonded_2d", 2}, Case{"bonded_3d", 3}, Case{"rig_2d", 2, true},
+                                           Case{"rig_3d", 3, true}),
                          case_name);
 INSTANTIATE_TEST_SUITE_P(Packings, PairSingle, ::testing::Values(Case{"bonded_2d", 2}, Case{"bonded_3d", 3}),
                          case_name);
