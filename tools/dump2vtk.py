@@ -19,7 +19,7 @@ with -var dump N.  Writes into DIR (default PREFIX_vtk/), per frame:
                         of examples/common/wheel_tracking_3d.in): the plate and the side
                         walls as rectangles under and beside the slab, the wheel as a
                         cylinder of 48 facets whose alternate stripes turn with it (cell
-                        array stripe), rolling without slip (angle z / R)
+                        array stripe), turned by the wheel_angle column (or z / R)
 and the time series particles.pvd, bonds.pvd, rig.pvd (open these in ParaView).
 Arrays are text by default (every double as Python's repr: exact), base64-encoded binary
 with --binary (exact too; larger for these dumps, faster to parse).
@@ -153,7 +153,8 @@ def rig3d_geometry(row, box):
             poly([(x, py, zlo), (x, py, zhi), (x, top, zhi), (x, top, zlo)], s, 0.0)
     R, cy, cz = row["wheel_radius"], row["wheel_y"] + row["wheel_radius"], row["wheel_z"]
     x0, x1 = row["wheel_xlo"], row["wheel_xhi"]
-    turn = cz / R                                  # rolling without slip: the angle is z / R
+    # the angle the wheel has turned (a free wheel's own; files before it: z / R, rolling)
+    turn = row["wheel_angle"] if "wheel_angle" in row else cz / R
     ang = [turn + 2 * np.pi * k / WHEEL_FACETS for k in range(WHEEL_FACETS + 1)]
     ring = [(cy - R * np.cos(a), cz + R * np.sin(a)) for a in ang]
     for k in range(WHEEL_FACETS):

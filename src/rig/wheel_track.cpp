@@ -10,7 +10,7 @@ namespace rig {
 namespace {
 constexpr int RESTART_VERSION = 3;
 constexpr int RESTART_SIZE = 27;     // 2D
-constexpr int RESTART_SIZE_3D = 40;  // 3D: the 2D record, the stroke's state and rate, the free wheel's spin
+constexpr int RESTART_SIZE_3D = 41;  // 3D: the 2D record, the stroke's state and rate, the free wheel's spin and angle
 constexpr double kTwoPi = 6.283185307179586;
 
 std::string g6(double v) { return Keywords::str(v); }
@@ -240,6 +240,7 @@ const std::array<OutputName, NOUT>& output_names() {
       {"patch_pressure", "3D: the wheel's force over its contact patch (Pa)"},
       {"wheel_radius", "3D: the wheel's radius (m)"},
       {"wheel_torque", "3D: the contacts' torque on the wheel about its axle, x (N m)"},
+      {"wheel_angle", "3D: the angle the wheel has turned since the start (rad)"},
   }};
   return names;
 }
@@ -311,6 +312,11 @@ void WheelTrack::stroke(double t, double& z, double& vz) const {
   const double ph = w * (t - t_full);
   z = g.wheel_zmid - A * std::cos(ph);
   vz = A * w * std::sin(ph);
+}
+
+double WheelTrack::angle() const {
+  if (settings.free_spin) return wheel_angle;
+  return (wheel_z - (geometry.wheel_zmid - 0.5 * geometry.travel)) / geometry.wheel_r;
 }
 
 double WheelTrack::patch_area() const {
@@ -453,6 +459,7 @@ void WheelTrack::move_wheel(double dt) {
   if (settings.dim == 3) {
     wheel_z_last = wheel_z;
     stroke(clock.started ? clock.t + dt : 0.0, wheel_z, wheel_vz);
+    if (settings.free_spin) wheel_angle += dt * wheel_omega;  // this step's turn
   }
   place_wheel();
 }
@@ -564,6 +571,7 @@ double WheelTrack::output(int n, const double gauge_now[2]) const {
     case PATCH_PRESSURE: return patch_area() > 0.0 ? r[Reactions::WFY] / patch_area() : 0.0;
     case WHEEL_R: return settings.dim == 3 ? g.wheel_r : 0.0;
     case WHEEL_TORQUE: return r[Reactions::WTX];
+    case WHEEL_ANGLE: return settings.dim == 3 && geometry_set ? angle() : 0.0;
     default: break;
   }
   if (!geometry_set) return 0.0;  // the fixed geometry: 0 until the first set-up placed it
@@ -595,7 +603,7 @@ std::vector<double> WheelTrack::pack() const {
   if (three)  // the 2D record, then the stroke's geometry and state
     list.insert(list.end(), {g.sample_zlo, g.sample_zhi, g.wheel_zmid, g.travel, g.wheel_r, wheel_z, wheel_vz,
                              t_full, mid_passes, y_mid_first, y_mid_last, settings.load.passes_per_min,
-                             wheel_omega});
+                             wheel_omega, wheel_angle});
   return list;
 }
 
@@ -646,6 +654,7 @@ bool WheelTrack::unpack(const double* list) {
                          " to go on (or start again from the data file)");
     }
     wheel_omega = list[m++];
+    wheel_angle = list[m++];
   }
   surfaces_.clear();  // rebuilt from the restored geometry
   if (geometry_set) place_wheel();

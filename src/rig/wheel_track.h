@@ -141,7 +141,7 @@ enum Output {
   PLATE_Y, PLATE_XLO, PLATE_XHI, WALL_XLO, WALL_XHI, WHEEL_XLO, WHEEL_XHI, WHEEL_H, CONFINED,
   // 3D (0 in 2D)
   WHEEL_Z, WHEEL_VZ, WHEEL_OMEGA, RUT_MID, MID_PASSES, WHEEL_FZ, END_LO_FZ, END_HI_FZ, PATCH_AREA,
-  PATCH_PRESSURE, WHEEL_R, WHEEL_TORQUE,
+  PATCH_PRESSURE, WHEEL_R, WHEEL_TORQUE, WHEEL_ANGLE,
   NOUT
 };
 struct OutputName {
@@ -189,6 +189,7 @@ class WheelTrack {
   double wheel_z = 0.0, wheel_vz = 0.0, t_full = 0.0, wheel_z_last = 0.0;
   double mid_passes = 0.0, y_mid_first = 0.0, y_mid_last = 0.0;
   double wheel_omega = 0.0;  // 3D free wheel: its spin about the axle (x), rad/s
+  double wheel_angle = 0.0;  // ... and the angle it has turned (rad), sum of omega dt
 
   int dim() const { return settings.dim; }
   int nsurf() const { return surface_count(settings.dim); }
@@ -201,6 +202,9 @@ class WheelTrack {
   double axis_y() const { return wheel_y + geometry.wheel_r; }
   // 3D: the wheel's spin about x: v_z / R rolling without slip, else the free wheel's
   double spin() const { return settings.free_spin ? wheel_omega : wheel_vz / geometry.wheel_r; }
+  // the angle turned since the start: (z - z_start) / R rolling without slip, else the
+  // free wheel's sum of omega dt (the viewers turn the drawn wheel by it)
+  double angle() const;
   void stroke(double t, double& z, double& vz) const;
   double patch_area() const;
   // equivalent passes: 2D the load program's; 3D two per cycle of the stroke since the event

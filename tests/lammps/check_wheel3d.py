@@ -160,7 +160,8 @@ def vtp_arrays(path):
 
 def viewers(args, c):
     """tools/dump2vtk.py on a 3D run: the spheres in 3D, the wheel as a cylinder of radius
-    R about its axis at the rig file's height and z, its stripes turned by z / R."""
+    R about its axis at the rig file's height and z, its stripes turned by the wheel's angle,
+    which rolling without slip is (z - z_start) / R."""
     work = tempfile.mkdtemp(prefix="asphalt-wheel3d-vtk-")
     slab = make_slab(args, work)
     run_demo(args, work, 1, slab, "v", extra=("-var", "dump", "500"))
@@ -183,11 +184,15 @@ def viewers(args, c):
         c.true(f"step {step}: the wheel's points on its cylinder ({worst:.2e} m)", worst < 1e-9 * R / 1e-3)
         c.true(f"step {step}: the wheel's width", min(p[0] for p in corners) == row["wheel_xlo"] and
                max(p[0] for p in corners) == row["wheel_xhi"])
-        k0 = next(k for k in wheel if cells["stripe"][k] == 0)   # the first facet's first corner: angle z / R
+        ang = row["wheel_angle"]
+        z0 = rig[frames[0]]["wheel_z"]    # (the first frame: the stroke's start)
+        c.true(f"step {step}: rolling, the angle is (z - z_start) / R ({ang:.6g} rad)",
+               abs(ang - (zc - z0) / R) <= 1e-9 * max(1.0, abs(ang)))
+        k0 = next(k for k in wheel if cells["stripe"][k] == 0)   # the first facet's first corner: at the angle
         p0 = pts[conn[starts[k0]]]
         turns.append(math.atan2(p0[2] - zc, yc - p0[1]) % (2 * math.pi))
-        c.true(f"step {step}: the first facet at angle z / R",
-               abs((turns[-1] - (zc / R) % (2 * math.pi) + math.pi) % (2 * math.pi) - math.pi) < 1e-6)
+        c.true(f"step {step}: the first facet at the wheel's angle",
+               abs((turns[-1] - ang % (2 * math.pi) + math.pi) % (2 * math.pi) - math.pi) < 1e-6)
     _, parts = vtp_piece(os.path.join(prefix + "_vtk", f"particles_{frames[-1]:010d}.vtp"))
     c.true(f"the spheres are in 3D ({len(parts)} points spread in z)",
            max(p[2] for p in parts) - min(p[2] for p in parts) > 0.5 * D)

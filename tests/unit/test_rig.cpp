@@ -571,13 +571,14 @@ TEST(WheelTrack, ThreeDimensionalRestartRoundTrip) {
   a.clock.advance(5000);
   a.full = true, a.t_full = 0.1, a.mid_passes = 3, a.y_mid_first = 0.0259, a.y_mid_last = 0.0255;
   a.move_wheel(1e-4);
-  a.wheel_omega = 0.37;  // a free wheel's spin goes into the record
+  a.wheel_omega = 0.37, a.wheel_angle = 1.25;  // a free wheel's spin and angle go into the record
   const std::vector<double> rec = a.pack();
-  EXPECT_EQ(rec.size(), 40u);
+  EXPECT_EQ(rec.size(), 41u);
   WheelTrack b(st);
   EXPECT_TRUE(b.unpack(rec.data()));
   EXPECT_EQ(b.pack(), rec);
   EXPECT_DOUBLE_EQ(b.wheel_omega, 0.37);
+  EXPECT_DOUBLE_EQ(b.wheel_angle, 1.25);
   const double none[2] = {0.0, 0.0};
   for (int n = 0; n < NOUT; n++) EXPECT_DOUBLE_EQ(b.output(n, none), a.output(n, none)) << output_names()[n].name;
   EXPECT_NEAR(b.output(RUT_MID, none), 0.0004, 1e-15);
@@ -626,8 +627,12 @@ TEST(WheelTrack, FreeWheelSpinsUnderTheContactsTorque) {
   }
   EXPECT_DOUBLE_EQ(r.output(WHEEL_OMEGA, none), r.spin());
   EXPECT_DOUBLE_EQ(r.output(WHEEL_TORQUE, none), st.wheel_r * 2.0);
+  // the angle: the sum of the steps' spins times dt
+  const double w0 = r.spin(), a0 = r.angle();
   // the tread's velocity at the bottom: v_z - omega R (the wheel has not moved along z)
   r.move_wheel(dt);
+  EXPECT_DOUBLE_EQ(r.angle(), a0 + dt * w0);
+  EXPECT_DOUBLE_EQ(r.output(WHEEL_ANGLE, none), r.angle());
   double v[3];
   const double* c = r.surfaces()[WHEEL]->centre();
   const double bottom[3] = {c[0], c[1] - st.wheel_r, c[2]};
@@ -648,6 +653,9 @@ TEST(WheelTrack, FreeWheelSpinsUnderTheContactsTorque) {
   w.reactions.s[Reactions::WTX] = 5.0;
   w.after_contacts(1, dt);
   EXPECT_DOUBLE_EQ(w.spin(), 0.05 / st.wheel_r);
+  // rolling: the angle is the distance from the stroke's start over R
+  w.wheel_z += 0.003;
+  EXPECT_NEAR(w.angle(), 0.003 / st.wheel_r, 1e-12);
 }
 
 TEST(Keywords, TheFreeWheel) {
