@@ -7,6 +7,7 @@ time all runs cover.
 
   compare_runs.py REF.rut.dat RUN.rut.dat [...] [--labels a,b,...] [--times 10,50,100]
                   [--rut 0.02] [--until T] [--json OUT.json] [--plot OUT.png]
+                  [--columns wall_left,wall_right,broken]
 
 Prints a markdown table; --plot draws the rut depths against loading time, each run's
 time to the rut level marked.  Rut depths are the rut depth since first contact (rut_contact,
@@ -33,8 +34,8 @@ def time_to(t, y, level):
     return float(t[k - 1] + (level - y[k - 1]) * (t[k] - t[k - 1]) / (y[k] - y[k - 1]))
 
 
-def summary(path, times, rut_level, until=None):
-    d = asphalt_io.read_table(path, need=("t", "rut_contact"))
+def summary(path, times, rut_level, until=None, columns=()):
+    d = asphalt_io.read_table(path, need=("t", "rut_contact") + tuple(columns))
     keep = len(d["t"]) if until is None else int(np.searchsorted(np.asarray(d["t"], float), until, side="right"))
     d = {k: v[:keep] for k, v in d.items()}
     t, rut = np.asarray(d["t"], float), np.asarray(d["rut_contact"], float)
@@ -46,6 +47,9 @@ def summary(path, times, rut_level, until=None):
         out["lateral_at"] = {f"{x:g}": (float(np.interp(x, t, lat)) if x <= t[-1] else None) for x in times}
     if "broken" in d:
         out["broken_end"] = int(d["broken"][-1])
+    # further columns at the times (linear between rows, as the rut depth)
+    out["columns_at"] = {c: {f"{x:g}": (float(np.interp(x, t, np.asarray(d[c], float))) if x <= t[-1] else None)
+                             for x in times} for c in columns}
     try:
         fn = flow_number.flow_numbers(t, rut)
         # a minimum of the rate at the end of the record is no flow number (not reached)
@@ -91,7 +95,10 @@ def main(argv=None):
                    help="compare over the loading up to this time only (flow numbers depend on the record's length)")
     p.add_argument("--json", default=None)
     p.add_argument("--plot", default=None, help="PNG of the rut depths against loading time")
+    p.add_argument("--columns", default="", help="further columns (by name) to compare at --times, e.g. "
+                   "wall_left,wall_right,broken: a second table")
     a = p.parse_args(argv)
+    columns = tuple(c for c in a.columns.split(",") if c)
     if a.json:
         asphalt_io.output_path(a.json, "--json")
     if a.plot:
@@ -100,7 +107,7 @@ def main(argv=None):
     if len(labels) != len(a.runs):
         raise asphalt_io.InputError(f"--labels has {len(labels)} names for {len(a.runs)} runs")
     times = [float(x) for x in a.times.split(",") if x]
-    rows = [summary(r, times, a.rut, a.until) for r in a.runs]
+    rows = [summary(r, times, a.rut, a.until, columns) for r in a.runs]
     ref = rows[0]
     head = ["run", "loading time (s)", "rut at end (mm)", f"time to {a.rut * 1000:g} mm (s)"] + \
         [f"rut at {x:g} s (mm)" for x in times] + ["flow number, min rate (s)", "flow number, Francken (s)",
@@ -115,6 +122,19 @@ def main(argv=None):
             cells.append(fmt(v, 1000) + rel)
         cells += [fmt(r.get("flow_rate")), fmt(r.get("flow_francken")), str(r.get("broken_end", "–"))]
         print("| " + " | ".join(cells) + " |")
+    if columns:
+        print()
+        head = ["run", "column"] + [f"at {x:g} s" for x in times]
+        print("| " + " | ".join(head) + " |")
+        print("|" + "---|" * len(head))
+        for c in columns:
+            for lab, r in zip(labels, rows):
+                cells = [lab, c]
+                for x in times:
+                    v, v0 = r["columns_at"][c][f"{x:g}"], ref["columns_at"][c][f"{x:g}"]
+                    rel = "" if r is ref or v is None or not v0 else f" ({100 * (v - v0) / abs(v0):+.1f} %)"
+                    cells.append(fmt(v) + rel)
+                print("| " + " | ".join(cells) + " |")
     if a.plot:
         plot(a.plot, a.runs, labels, rows, a.rut, a.until)
     if a.json:

@@ -49,6 +49,16 @@ with tempfile.TemporaryDirectory() as d:
     res2 = list(json.load(open(out2))["runs"].values())
     check("--until cuts every record there", abs(res2[0]["t_end"] - 100.0) < 1e-9 and abs(res2[1]["t_end"] - 100.0) < 1e-9
           and abs(res2[0]["rut_end"] - 0.02 * np.sqrt(0.5)) < 1e-11)
+    out3 = os.path.join(d, "k.json")
+    r = subprocess.run([sys.executable, TOOL, a, b, "--labels", "ref,deeper", "--times", "10,100", "--columns",
+                        "lateral_left,broken", "--json", out3], capture_output=True, text=True)
+    res3 = json.load(open(out3))["runs"]
+    check("--columns: a column at the times (linear between rows)",
+          abs(res3["ref"]["columns_at"]["lateral_left"]["100"] - 0.1 * 0.02 * np.sqrt(0.5)) < 1e-11
+          and res3["deeper"]["columns_at"]["broken"]["10"] == 5.0)
+    check("--columns: the second table with the relative difference", "| deeper | broken | 5 (+66.7 %)" in r.stdout)
+    r = subprocess.run([sys.executable, TOOL, a, "--columns", "nope"], capture_output=True, text=True)
+    check("--columns: an unknown column is a clear error", r.returncode != 0 and "nope" in r.stderr + r.stdout)
     r = subprocess.run([sys.executable, TOOL, a, b, "--labels", "one"], capture_output=True, text=True)
     check("labels must match the runs: a clear error", r.returncode != 0 and "--labels has 1 names for 2 runs"
           in r.stderr + r.stdout)
