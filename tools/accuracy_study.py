@@ -37,12 +37,24 @@ import asphalt_io
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+def rolling(scene):
+    """The 3D decks of the rolling wheel (confined_3d, unconfined_3d): PREFIX.rut3d.dat;
+    the others, the 2D ones and the slice (slice_3d, the 2D deck on spheres): PREFIX.rut.dat."""
+    return scene in ("confined_3d", "unconfined_3d")
+
+
 def table_path(scene, prefix):
-    """The run's table: PREFIX.rut3d.dat of the 3D decks, PREFIX.rut.dat of the 2D ones."""
-    return prefix + (".rut3d.dat" if scene.endswith("_3d") else ".rut.dat")
+    return prefix + (".rut3d.dat" if rolling(scene) else ".rut.dat")
 
 
 DECK_VARS = []    # --var NAME VALUE pairs, for every run
+
+
+def confined(scene):
+    """A confined scene (the slice: its -var mode, confined by default)."""
+    if scene.startswith("slice"):
+        return dict(DECK_VARS).get("mode", "confined") == "confined"
+    return scene.startswith("confined")
 
 
 def deck_cmd(lmp, scene, sample, t_load, mscale, dt, prefix, every, loading="static"):
@@ -102,7 +114,7 @@ def errors(ref, d, scene, loading="static"):
     out = {"rut_max": float(np.max(np.abs(e))), "rut_rms": float(np.sqrt(np.mean(e * e))),
            "rut_max_late": float(np.max(np.abs(e[late]))), "rut_end": float(e[-1]),
            "intact": int(d["intact"][-1] - ref["intact"][-1])}
-    if scene.startswith("confined"):
+    if confined(scene):
         a, b = ref["wall_left"][-1] - ref["wall_right"][-1], d["wall_left"][-1] - d["wall_right"][-1]
     elif "lateral_left" in ref:
         a, b = ref["lateral_left"][-1] + ref["lateral_right"][-1], d["lateral_left"][-1] + d["lateral_right"][-1]
@@ -111,12 +123,12 @@ def errors(ref, d, scene, loading="static"):
     out["side"] = float((b - a) / a) if a else 0.0
     if "mid_passes" in ref:
         # 3D: the device's reading, the rut depth at the middle station after each crossing
+        # (the first crossing is the reading's zero: the readings are from the second on)
         r_ref, r_run = mid_station(ref), mid_station(d)
         n = min(len(r_ref), len(r_run))
-        if n:
-            s = abs(r_ref[n - 1]) or 1.0
-            out["mid_max"] = float(max(abs(r_run[k] - r_ref[k]) for k in range(n)) / s)
-            out["mid_passes"] = n
+        if n >= 2 and r_ref[n - 1]:
+            out["mid_max"] = float(max(abs(r_run[k] - r_ref[k]) for k in range(1, n)) / abs(r_ref[n - 1]))
+            out["mid_passes"] = n - 1
     if loading == "cyclic":
         # cyclic: the rut depth under each pass's peak load (tools/study_tables.py), per pass
         import study_tables
@@ -235,7 +247,7 @@ def main(argv=None):
         results.append((ms, dt, frac, wall, d))
         print(f"run {k}: mscale {ms:g}, dt {dt:.4g} s: {wall:.1f} s", file=sys.stderr)
     ref = results[0][4]
-    side = "wall-force difference" if a.scene.startswith("confined") else "lateral deformation"
+    side = "wall-force difference" if confined(a.scene) else "lateral deformation"
     lines = [f"| density scaling | dt (s) | dt / critical | wall time (s) | loop CPU time (s) | speed-up (loop CPU) | "
              f"rut error max | max after 10 % | RMS | at the end | intact bonds (diff) | {side} at the end (rel. diff) |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -252,9 +264,10 @@ def main(argv=None):
                      f"{100 * r['rut_max']:.2f} % | {100 * r['rut_max_late']:.2f} % | {100 * r['rut_rms']:.2f} % | "
                      f"{100 * r['rut_end']:+.2f} % | {r['intact']:+d} | {100 * r['side']:+.2f} % |")
     if any("mid_max" in r for r in table):
-        lines += ["", "3D: the rut depth at the middle station after each crossing against the reference's, "
-                  "largest difference over the crossings (relative to the reference's last)", "",
-                  "| density scaling | crossings compared | middle-station rut error max |", "|---|---|---|"]
+        lines += ["", "3D: the rut depth at the middle station after each crossing from the second on (the "
+                  "device's readings) against the reference's, largest difference (relative to the reference's "
+                  "last)", "",
+                  "| density scaling | readings compared | middle-station rut error max |", "|---|---|---|"]
         lines += [f"| {r['mscale']:g} | {r.get('mid_passes', 0)} | {100 * r['mid_max']:.2f} % |" if "mid_max" in r
                   else f"| {r['mscale']:g} | 0 | – |" for r in table]
     if any("peak_max" in r for r in table):

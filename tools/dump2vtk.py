@@ -155,7 +155,9 @@ def rig3d_geometry(row, box):
     x0, x1 = row["wheel_xlo"], row["wheel_xhi"]
     # the angle the wheel has turned (a free wheel's own; files before it: z / R, rolling)
     turn = row["wheel_angle"] if "wheel_angle" in row else cz / R
-    ang = [turn + 2 * np.pi * k / WHEEL_FACETS for k in range(WHEEL_FACETS + 1)]
+    # (a point at angle a from the bottom sits at z = cz + R sin a; the wheel turning by
+    # +turn about x carries its bottom towards -z: the material's angles are a - turn)
+    ang = [-turn + 2 * np.pi * k / WHEEL_FACETS for k in range(WHEEL_FACETS + 1)]
     ring = [(cy - R * np.cos(a), cz + R * np.sin(a)) for a in ang]
     for k in range(WHEEL_FACETS):
         (y0, z0), (y1, z1) = ring[k], ring[k + 1]

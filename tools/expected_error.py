@@ -15,7 +15,8 @@ error.  Anything else is outside the studied range, and the tool says so.  A stu
 with another contact-law version (compute pair gran/vepd value 3) or another gravity
 applies to no run: then no estimate is given, as for a geometry without a study
 (--geometry: 2d, the default; slice, the 3D slice of examples/slice_3d; 3d, the rolling
-wheel of examples/*_3d: tools/accuracy/<scene>_slice.json, <scene>_3d.json); likewise a run whose parameter file
+wheel of examples/confined_3d and unconfined_3d: tools/accuracy/<scene>_slice.json,
+<scene>_3d.json); likewise a run whose parameter file
 (--params, the deck's ${params}) is not the study's (the study's params_sha256; a study
 without the key was made with potentials/AC10.vepd as of issue 15: STUDY_PARAMS_SHA256)."""
 
@@ -154,7 +155,7 @@ def report(a):
             f"({how}; study: {where})")
     if "mid_max" in row:
         line += (f"; rut depth at the middle station within {100 * row['mid_max']:.2g} % over "
-                 f"{row['mid_passes']} crossing(s)")
+                 f"{row['mid_passes']} reading(s) (crossings after the first)")
     if a.time is not None and a.time > 1.5 * study["time"]:
         line += f"; this run loaded for {a.time:g} s, the study for {study['time']:g} s: extrapolated"
     return line

@@ -448,7 +448,8 @@ def analyse(ids, types, P, d, args, bands, grad, rr, replaced, t_pack):
         res["mass_2mm_disk_kg_per_m"] = args.density * math.pi * 0.001 ** 2
     else:
         res["depth_m"] = args.depth
-        res["periodic_z"] = bool(Lp)
+        if Lp:
+            res["periodic_z"] = True
         res["mass_2mm_sphere_kg"] = args.density * 4.0 / 3.0 * math.pi * 0.001 ** 3
     return res
 

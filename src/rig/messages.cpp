@@ -50,7 +50,10 @@ std::string describe(const RigSettings& st, const RigGeometry& geo, double wheel
          (st.confined ? "; walls at x " + g(geo.wall_xlo, 6) + " and " + g(geo.wall_xhi, 6) : std::string()) +
          "; wheel x [" + g(geo.wheel_x0(), 6) + ", " + g(geo.wheel_x1(), 6) + "], bottom y " + g(wheel_y, 6) +
          ", height " + g(geo.wheel_h, 6) + "; load " + g(L.load, 6) + " N/m; gauges at y " + g(geo.gauge_y, 6) +
-         " (band " + g(st.gauge_band, 6) + ")\n";
+         " (band " + g(st.gauge_band, 6) + ")" +
+         (st.section ? "; the section on a slice of spheres periodic along z, thickness " + g(st.thickness, 6) + " m"
+                     : std::string()) +
+         "\n";
 }
 
 std::string start_overlap_error(const double worst[NSURF], const RigSettings& st, const RigGeometry& geo,

@@ -10,7 +10,8 @@ namespace rig {
 namespace {
 constexpr int RESTART_VERSION = 3;
 constexpr int RESTART_SIZE = 27;     // 2D
-constexpr int RESTART_SIZE_3D = 41;  // 3D: the 2D record, the stroke's state and rate, the free wheel's spin and angle
+constexpr int RESTART_SIZE_3D = 41;  // 3D: the 2D record, the stroke's state and rate, the wheel's spin and angle
+constexpr int RESTART_SIZE_3D_V3 = 39;  // 3D records of the builds before the free wheel (read: rolling)
 constexpr double kTwoPi = 6.283185307179586;
 
 std::string g6(double v) { return Keywords::str(v); }
@@ -64,7 +65,8 @@ Keywords wheel_track_keywords(RigSettings& s) {
   k.add("wheel/x", 1, [&s](const Keywords& k, const Keywords::Values& v) { optional_list(k, "wheel/x", v, &s.wheel_x, 1); });
   k.add("wheel/y", 1, [&s](const Keywords& k, const Keywords::Values& v) { optional_list(k, "wheel/y", v, &s.wheel_y, 1); });
   k.add("load", 1, [&s](const Keywords& k, const Keywords::Values& v) {
-    s.load.load = positive(k, "load", v[0], s.dim == 3 && !s.section ? " (the wheel's force, N)" : " (force per unit thickness, N/m)");
+    s.load.load = positive(k, "load", v[0], s.dim == 3 ? " (the wheel's force, N; with section yes per unit thickness, N/m)"
+                                            : " (force per unit thickness, N/m)");
     s.user_load = true;
   });
   k.add("pressure", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.pressure = positive(k, "pressure", v[0], " (Pa)"), s.user_pressure = true; });
@@ -564,7 +566,7 @@ double WheelTrack::output(int n, const double gauge_now[2]) const {
     case WHEEL_OMEGA: return settings.dim == 3 && geometry_set ? spin() : 0.0;
     case RUT_MID: return mid_passes > 0.0 ? y_mid_first - y_mid_last : 0.0;
     case MID_PASSES: return mid_passes;
-    case WHEEL_FZ: return r[Reactions::WFZ];
+    case WHEEL_FZ: return settings.dim == 3 ? r[Reactions::WFZ] : 0.0;  // (a section's box wheel: 0)
     case END_LO_FZ: return r[Reactions::ELO];
     case END_HI_FZ: return r[Reactions::EHI];
     case PATCH_AREA: return patch_area();
@@ -603,7 +605,7 @@ std::vector<double> WheelTrack::pack() const {
   if (three)  // the 2D record, then the stroke's geometry and state
     list.insert(list.end(), {g.sample_zlo, g.sample_zhi, g.wheel_zmid, g.travel, g.wheel_r, wheel_z, wheel_vz,
                              t_full, mid_passes, y_mid_first, y_mid_last, settings.load.passes_per_min,
-                             wheel_omega, wheel_angle});
+                             spin(), angle()});  // (the spin and angle of either mode: a resumed run may change it)
   return list;
 }
 
@@ -616,7 +618,8 @@ bool WheelTrack::unpack(const double* list) {
                        std::to_string(RESTART_VERSION) + ": the wall contacts' history is stored differently); "
                        "continue it with the build that wrote it, or start again from the data file");
   const int size = settings.dim == 3 ? RESTART_SIZE_3D : RESTART_SIZE;
-  if ((int) list[1] != size)
+  const bool before_spin = settings.dim == 3 && (int) list[1] == RESTART_SIZE_3D_V3;
+  if ((int) list[1] != size && !before_spin)
     throw KeywordError("Fix wheel/track: corrupt restart data (" + std::to_string((int) list[1]) + " values, " +
                        std::to_string(size) + " expected for the " + std::to_string(settings.dim) + "D rig)");
   int m = 2;
@@ -653,8 +656,13 @@ bool WheelTrack::unpack(const double* list) {
                          ": the rolling wheel would jump along its stroke; give passes/min " + num(ppm) +
                          " to go on (or start again from the data file)");
     }
-    wheel_omega = list[m++];
-    wheel_angle = list[m++];
+    if (before_spin) {  // a rolling wheel's record: its spin v_z / R, its angle from z
+      wheel_omega = wheel_vz / g.wheel_r;
+      wheel_angle = (wheel_z - (g.wheel_zmid - 0.5 * g.travel)) / g.wheel_r;
+    } else {
+      wheel_omega = list[m++];
+      wheel_angle = list[m++];
+    }
   }
   surfaces_.clear();  // rebuilt from the restored geometry
   if (geometry_set) place_wheel();

@@ -4,7 +4,7 @@ wheel/track section yes), serial and with mpirun -np 2.  The slice's sample come
 tools/make_sample.py --dim 3 --periodic-z with a small gradation (top sieve 4.75 mm), so
 that a 12 mm slice is longer than twice a contact's reach.  Checks: the wheel carries the
 700 N/m load per unit thickness of the slice, the plate balances it with the slice's own
-weight (unconfined), the spheres cross the periodic boundary, 2 ranks give the same
+weight (unconfined), the bonds across the periodic boundary are made, 2 ranks give the same
 history; a slice too thin for its spheres and a section on a box not periodic along z
 are refused with their messages."""
 
@@ -99,6 +99,8 @@ def runs(args, c):
     with open(os.path.join(work, "serial.log")) as f:
         log = f.read()
     c.true("the deck puts the section's rig on the slice", re.search(r"wheel/track .* section yes", log) is not None)
+    c.true(f"the slice's thickness is the box's z length ({D} m)",
+           re.search(r"the section on a slice of spheres periodic along z, thickness 0\.012 m", log) is not None)
     c.true("the end line reports the run", "wheel-tracking run done: confined" in log)
     c.true("no error study for the slice: the end says so",
            re.search(r"no study for scene confined \(3D slice\)", log) is not None)
@@ -108,7 +110,7 @@ def runs(args, c):
 
 def unconfined(args, c):
     """Unconfined: the plate carries the wheel's load and the slice's weight (per unit
-    thickness), and spheres cross the periodic boundary along z."""
+    thickness), and the spheres stay in the periodic box along z."""
     work = tempfile.mkdtemp(prefix="asphalt-slice-unc-")
     sample = make_slice(args, work)
     s = run_slice(args, work, 1, sample, "unc", mode="unconfined", time="0.03",

@@ -191,8 +191,10 @@ def viewers(args, c):
         k0 = next(k for k in wheel if cells["stripe"][k] == 0)   # the first facet's first corner: at the angle
         p0 = pts[conn[starts[k0]]]
         turns.append(math.atan2(p0[2] - zc, yc - p0[1]) % (2 * math.pi))
+        # (turned by +ang about x, Omega x (p - c) moves the bottom to -z: the first corner,
+        # at the bottom at the start, is at -ang from the bottom)
         c.true(f"step {step}: the first facet at the wheel's angle",
-               abs((turns[-1] - ang % (2 * math.pi) + math.pi) % (2 * math.pi) - math.pi) < 1e-6)
+               abs((turns[-1] + ang % (2 * math.pi) + math.pi) % (2 * math.pi) - math.pi) < 1e-6)
     _, parts = vtp_piece(os.path.join(prefix + "_vtk", f"particles_{frames[-1]:010d}.vtp"))
     c.true(f"the spheres are in 3D ({len(parts)} points spread in z)",
            max(p[2] for p in parts) - min(p[2] for p in parts) > 0.5 * D)
@@ -235,7 +237,9 @@ def free(args, c):
     w, T, vz = s["wheel_omega"], s["wheel_torque"], s["wheel_vz"]
     scale = max(abs(dt * t / inertia) for t in T)
     worst = max(abs((w[i] - w[i - 1]) - dt * T[i] / inertia) for i in range(1, n))
-    c.true(f"I dw = dt T each step ({worst:.3g} rad/s of steps up to {scale:.3g})", scale > 0 and worst <= 1e-8 * scale)
+    # (omega printed to 13 digits, the torque to 11: their rounding, and 1e-8 of a step's change)
+    tol = 1e-8 * scale + 2e-12 * max(abs(x) for x in w)
+    c.true(f"I dw = dt T each step ({worst:.3g} rad/s of steps up to {scale:.3g})", scale > 0 and worst <= tol)
     slip = [vz[i] - w[i] * RADIUS for i in range(n)]
     big = max(abs(x) for x in slip)
     sliding = [i for i in range(n) if abs(slip[i]) > 0.1 * big]

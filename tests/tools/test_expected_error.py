@@ -152,7 +152,14 @@ with tempfile.TemporaryDirectory() as d:
         return r.stdout
     o = run_geometry("3d", os.path.join(d, "confined_3d.json"))
     check(f"3D: the rut error and the middle station's ({o.strip()[-140:]})",
-          "within 2 %" in o and "middle station within 0.4 % over 2 crossing(s)" in o)
+          "within 2 %" in o and "middle station within 0.4 % over 2 reading(s)" in o)
     o = run_geometry("slice", os.path.join(d, "missing_slice.json"))
     check("the slice without a study: says so", "no study for scene confined (3D slice)" in o and "no estimate" in o)
+    # the geometry picks the study file: tools/accuracy/<scene>_slice.json, <scene>_3d.json
+    o = run_geometry("slice")
+    check(f"--geometry slice looks for tools/accuracy/confined_slice.json ({o.strip()[-90:]})",
+          os.path.join("accuracy", "confined_slice.json") in o or "study: confined_slice" in o)
+    o = run_geometry("3d")
+    check(f"--geometry 3d reads tools/accuracy/confined_3d.json ({o.strip()[-90:]})",
+          "study: confined_3d" in o or os.path.join("accuracy", "confined_3d.json") in o)
 check.finish()

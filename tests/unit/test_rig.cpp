@@ -432,7 +432,8 @@ TEST(Keywords, TheThreeDimensionalRig) {
   EXPECT_EQ(parse_error_3d("load 700", &s), "");
   EXPECT_DOUBLE_EQ(s.pressure, 0.0);
   EXPECT_DOUBLE_EQ(s.load.load, 700.0);
-  EXPECT_EQ(parse_error_3d("load 0"), "Fix wheel/track: load = 0 must be > 0 (the wheel's force, N)");
+  EXPECT_EQ(parse_error_3d("load 0"),
+            "Fix wheel/track: load = 0 must be > 0 (the wheel's force, N; with section yes per unit thickness, N/m)");
   EXPECT_EQ(parse_error_3d("load 700 pressure 14000").rfind("Fix wheel/track: give either load", 0), 0u);
   EXPECT_EQ(parse_error_3d("wheel/height 0.05").rfind("Fix wheel/track: wheel/height is the 2D rig's", 0), 0u);
   EXPECT_EQ(parse_error_3d("thickness 0.05").rfind("Fix wheel/track: thickness is the 2D rig's slab", 0), 0u);
@@ -455,7 +456,8 @@ TEST(Keywords, TheSectionOnASlice) {
   EXPECT_EQ(parse_error_3d("section yes thickness 0.03").rfind("Fix wheel/track: thickness: with section yes", 0), 0u);
   EXPECT_EQ(parse_error_3d("section yes wheel/radius 0.1").rfind("Fix wheel/track: wheel/radius is a keyword of the 3D rig", 0), 0u);
   EXPECT_EQ(parse_error_3d("section yes travel 0.1").rfind("Fix wheel/track: travel is a keyword of the 3D rig", 0), 0u);
-  EXPECT_EQ(parse_error_3d("section yes load 0"), "Fix wheel/track: load = 0 must be > 0 (force per unit thickness, N/m)");
+  EXPECT_EQ(parse_error_3d("load 0 section yes"),
+            "Fix wheel/track: load = 0 must be > 0 (the wheel's force, N; with section yes per unit thickness, N/m)");
   EXPECT_EQ(parse_error("section yes").rfind("Fix wheel/track: section yes puts the 2D rig on a 3D slice", 0), 0u);
   EXPECT_EQ(parse_error("section maybe"), "Fix wheel/track: section must be no or yes, not 'maybe'");
 }
@@ -571,14 +573,28 @@ TEST(WheelTrack, ThreeDimensionalRestartRoundTrip) {
   a.clock.advance(5000);
   a.full = true, a.t_full = 0.1, a.mid_passes = 3, a.y_mid_first = 0.0259, a.y_mid_last = 0.0255;
   a.move_wheel(1e-4);
-  a.wheel_omega = 0.37, a.wheel_angle = 1.25;  // a free wheel's spin and angle go into the record
   const std::vector<double> rec = a.pack();
   EXPECT_EQ(rec.size(), 41u);
   WheelTrack b(st);
   EXPECT_TRUE(b.unpack(rec.data()));
   EXPECT_EQ(b.pack(), rec);
-  EXPECT_DOUBLE_EQ(b.wheel_omega, 0.37);
-  EXPECT_DOUBLE_EQ(b.wheel_angle, 1.25);
+  // the spin and the angle of the rolling wheel: a run resumed with a free wheel goes on with them
+  EXPECT_DOUBLE_EQ(b.wheel_omega, a.spin());
+  EXPECT_DOUBLE_EQ(b.wheel_angle, a.angle());
+  EXPECT_GT(std::fabs(a.spin()), 0.0);
+  RigSettings freed = st;
+  freed.free_spin = true, freed.wheel_inertia = 0.01;
+  WheelTrack f(freed);
+  EXPECT_TRUE(f.unpack(rec.data()));
+  EXPECT_DOUBLE_EQ(f.spin(), a.spin());
+  EXPECT_DOUBLE_EQ(f.angle(), a.angle());
+  // a record of the builds before the free wheel (39 values): read as the rolling wheel's
+  std::vector<double> old(rec.begin(), rec.begin() + 39);
+  old[1] = 39.0;
+  WheelTrack o(freed);
+  EXPECT_TRUE(o.unpack(old.data()));
+  EXPECT_DOUBLE_EQ(o.spin(), a.spin());
+  EXPECT_NEAR(o.angle(), a.angle(), 1e-12);
   const double none[2] = {0.0, 0.0};
   for (int n = 0; n < NOUT; n++) EXPECT_DOUBLE_EQ(b.output(n, none), a.output(n, none)) << output_names()[n].name;
   EXPECT_NEAR(b.output(RUT_MID, none), 0.0004, 1e-15);
