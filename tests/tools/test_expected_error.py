@@ -114,7 +114,7 @@ with tempfile.TemporaryDirectory() as d:
     check("the study's params_sha256 decides", "the parameter file differs from the study's" in o)
     o = run_params(os.path.join(d, "no_such.vepd"))
     check("an unreadable parameter file: no estimate, says why", "no estimate applies" in o and "cannot be read" in o)
-    for name in ("confined", "unconfined", "unconfined_cyclic"):
+    for name in ("confined", "unconfined", "unconfined_cyclic", "confined_3d"):
         with open(os.path.join(HERE, "..", "..", "tools", "accuracy", name + ".json")) as f:
             key = json.load(f).get("params_sha256")
         check(f"tools/accuracy/{name}.json: made with potentials/AC10.vepd", key == STUDY_SHA)
