@@ -18,7 +18,6 @@ taken from the report) and the report:
 import json
 import math
 import os
-import shlex
 import shutil
 import subprocess
 import sys
@@ -138,14 +137,12 @@ def properties(args, c):
 
 def lmp_masses(args, c, work, out, dim):
     """Rows (id, type, mass, radius) of the data file as our lmp reads it (None on failure)."""
-    deck = os.path.join(work, "in.mass")
-    with open(deck, "w") as f:
-        f.write(f"units si\ndimension {dim}\natom_style sphere\natom_modify map array\n"
-                f"boundary f f {'p' if dim == 2 else 'f'}\n"
-                f"read_data {out}\ncompute p all property/atom mass radius\n"
-                f"write_dump all custom mass.dump id type mass radius modify sort id format float %.17g\n")
-    r = subprocess.run(shlex.split(args.lmp) + ["-in", deck, "-log", "none", "-nocite"],
-                       cwd=work, capture_output=True, text=True, timeout=120)
+    r = lmptest.run_text(args, work, "in.mass",
+                         f"units si\ndimension {dim}\natom_style sphere\natom_modify map array\n"
+                         f"boundary f f {'p' if dim == 2 else 'f'}\n"
+                         f"read_data {out}\ncompute p all property/atom mass radius\n"
+                         f"write_dump all custom mass.dump id type mass radius modify sort id format float %.17g\n",
+                         timeout=120)
     c.true(f"lmp read_data (dimension {dim}) exits 0 ({r.stderr[-300:]})", r.returncode == 0)
     if r.returncode != 0:
         return None
@@ -297,15 +294,13 @@ def properties_3d(args, c):
                     for _, _, mm, rad in got)
         c.true(f"every mass = rho 4/3 pi r^3 (worst relative error {worst:.2e} < 1e-9)", worst < 1e-9)
     # the bonds gran/vepd makes in 3D at its first run = the report's count
-    deck = os.path.join(work, "in.bonds")
-    with open(deck, "w") as f:
-        f.write(f"units si\ndimension 3\natom_style sphere\natom_modify map array\nboundary f f f\n"
-                f"comm_modify vel yes\nnewton off\nread_data {out}\nneighbor 0.0005 bin\n"
-                f"pair_style gran/vepd\npair_coeff * * {os.path.join(ROOT, 'potentials', 'AC10.vepd')} aggregate mastic\n"
-                f"compute bonds all vepd/bonds\nfix integ all nve/sphere\ntimestep 1e-7\n"
-                f"thermo_style custom step c_bonds[16]\nrun 0\nprint \"BONDS $(c_bonds[16])\"\n")
-    r = subprocess.run(shlex.split(args.lmp) + ["-in", deck, "-log", "none", "-nocite"],
-                       cwd=work, capture_output=True, text=True, timeout=120)
+    r = lmptest.run_text(args, work, "in.bonds",
+                         f"units si\ndimension 3\natom_style sphere\natom_modify map array\nboundary f f f\n"
+                         f"comm_modify vel yes\nnewton off\nread_data {out}\nneighbor 0.0005 bin\n"
+                         f"pair_style gran/vepd\npair_coeff * * {os.path.join(ROOT, 'potentials', 'AC10.vepd')} "
+                         f"aggregate mastic\ncompute bonds all vepd/bonds\nfix integ all nve/sphere\ntimestep 1e-7\n"
+                         f"thermo_style custom step c_bonds[16]\nrun 0\nprint \"BONDS $(c_bonds[16])\"\n",
+                         timeout=120)
     made = [l.split()[1] for l in r.stdout.splitlines() if l.startswith("BONDS ")]
     c.true(f"gran/vepd bonds the 3D slab ({r.stderr[-300:]})", r.returncode == 0 and bool(made))
     if made:

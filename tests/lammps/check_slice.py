@@ -145,14 +145,11 @@ def errors(args, c):
            r.returncode != 0 and re.search(r"ERROR: Pair gran/vepd: the box is periodic along z and 0\.008 m long, "
                                            r"not longer than twice the reach of a contact", out) is not None)
     # section yes on a box with walls along z (boundary f f f)
-    deck = os.path.join(work, "in.nonperiodic")
-    with open(deck, "w") as f:
-        f.write(f"units si\ndimension 3\natom_style sphere\nboundary f f f\ncomm_modify vel yes\n"
-                f"read_data {sample}\npair_style gran/vepd\n"
-                f"pair_coeff * * {os.path.join(ROOT, 'potentials', 'AC10.vepd')} aggregate mastic\n"
-                f"fix rig all wheel/track mode confined load 700 section yes\n")
-    r = subprocess.run([*lmptest.shlex.split(args.lmp), "-in", deck, "-log", "none", "-nocite"], cwd=work,
-                       capture_output=True, text=True, timeout=300)
+    r = lmptest.run_text(args, work, "in.nonperiodic",
+                         f"units si\ndimension 3\natom_style sphere\nboundary f f f\ncomm_modify vel yes\n"
+                         f"read_data {sample}\npair_style gran/vepd\n"
+                         f"pair_coeff * * {os.path.join(ROOT, 'potentials', 'AC10.vepd')} aggregate mastic\n"
+                         f"fix rig all wheel/track mode confined load 700 section yes\n")
     out = r.stdout + r.stderr
     c.true("section yes on a box not periodic along z is refused",
            r.returncode != 0 and "ERROR: Fix wheel/track section yes needs a box periodic along z" in out)

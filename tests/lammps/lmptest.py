@@ -44,6 +44,16 @@ def mpi_prefix(mpiexec, np):
     return cmd
 
 
+def run_text(args, work, name, text, timeout=300):
+    """Write a small deck (text) to work/name and run our lmp on it there, serially, with
+    no log file: the completed process (its stdout holds LAMMPS's screen output)."""
+    deck = os.path.join(work, name)
+    with open(deck, "w") as f:
+        f.write(text)
+    return subprocess.run(shlex.split(args.lmp) + ["-in", deck, "-log", "none", "-nocite"], cwd=work,
+                          capture_output=True, text=True, timeout=timeout)
+
+
 class Run:
     """One lmp run of a deck from tests/lammps/decks in its own scratch folder."""
 
