@@ -2,6 +2,8 @@
 
   read_table(path, need=(), arrays=True)   a column table (`fix print ... title`, `fix
                                            ave/time`, np.savetxt): columns BY NAME
+  read_csv(path, need=())                  a CSV table (comment lines '#', then a header line of
+                                           names): columns BY NAME, numpy arrays (targets)
   read_rig(path)                           PREFIX.rig.dat: its rows by step, by name
   read_dump(path, arrays=True)             the frames of a LAMMPS text dump (custom or local):
                                            Frame(step, time, columns, rows)
@@ -21,6 +23,8 @@
                                            that may hold spaces: `shell putenv`)
   pyplot()                                 matplotlib's pyplot, drawing to files only
   save_figure(fig, path, dpi=110)          lay out, write and close a figure
+  scaled_params(factors, path=AC10)        a parameter file (potentials/) with values multiplied
+                                           (the stability suite, tools/calibrate.py)
 
 A table's column names are those of its header: the last comment line ('# name name
 ...') before the first row, or, in a file without comment lines there, a first line of
@@ -131,6 +135,35 @@ def read_table(path, need=(), arrays=True):
         import numpy as np
         columns = [np.array(c, dtype=float) for c in columns]
     return Table(path, names, columns)
+
+
+def read_csv(path, need=()):
+    """The columns of a CSV file by the names of its header, the first line that is not a
+    comment ('#...') or blank; every later row numbers (a spreadsheet's export)."""
+    import csv
+    import numpy as np
+    lines = [(k, line) for k, line in enumerate(_open_lines(path), start=1)
+             if line.strip() and not line.lstrip().startswith("#")]
+    if not lines:
+        raise InputError(f"{path}: no header line of column names (e.g. 't,rut')")
+    rows = list(csv.reader([line for _, line in lines]))
+    names = [w.strip() for w in rows[0]]
+    if _numbers(names) is not None:
+        raise InputError(f"{path} line {lines[0][0]}: the first line is numbers; it must name the columns "
+                         f"(e.g. 't,rut')")
+    if len(set(names)) != len(names):
+        raise InputError(f"{path} line {lines[0][0]}: a column named twice")
+    data = []
+    for (k, _), row in zip(lines[1:], rows[1:]):
+        vals = _numbers([w.strip() for w in row])
+        if vals is None or len(vals) != len(names):
+            raise InputError(f"{path} line {k}: expected {len(names)} numbers ({','.join(names)})")
+        data.append(vals)
+    missing = [n for n in need if n not in names]
+    if missing:
+        raise InputError(f"{path}: no column {' '.join(missing)} (columns: {' '.join(names)})")
+    cols = [np.array(c, dtype=float) for c in zip(*data)] if data else [np.array([]) for _ in names]
+    return Table(path, names, cols)
 
 
 def read_rig(path, three=False):
@@ -347,6 +380,42 @@ def path_arg(value):
     if name[:k] not in os.environ:
         raise argparse.ArgumentTypeError(f"{value!r}: the environment variable {name[:k]} is not set")
     return os.environ[name[:k]] + name[k:]
+
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+AC10 = os.path.join(ROOT, "potentials", "AC10.vepd")
+
+
+def scaled_params(factors, path=AC10):
+    """The text of a parameter file (potentials/README.md) with keys multiplied: factors =
+    {key: factor} (every value of the key in every block) or {"block:key": factor} (only
+    in blocks of that kind: vepd:E_km, wall:mu).  A key that the file does not have is an
+    InputError (a misspelt group would otherwise fit nothing)."""
+    out, block, used = [], "", set()
+    try:
+        lines = open(path).readlines()
+    except OSError as e:
+        raise InputError(f"{path}: cannot read the parameter file ({e.strerror})")
+    for line in lines:
+        tok = line.partition("#")[0].split()
+        if tok and tok[0] in ("material", "linear", "vepd", "wall"):
+            block = tok[0]
+        key = None
+        if tok:
+            key = tok[0] if tok[0] in factors else f"{block}:{tok[0]}"
+        if key in factors:
+            used.add(key)
+            values = _numbers(tok[1:])
+            if not values:
+                raise InputError(f"{path}: '{tok[0]}' has no numbers to scale")
+            line = ("  " + tok[0] + " " + " ".join(repr(v * factors[key]) for v in values) +
+                    f"  # x {factors[key]!r}: {line.partition('#')[2].strip()}\n")
+        out.append(line)
+    missing = sorted(set(factors) - used)
+    if missing:
+        raise InputError(f"{path}: no {', '.join(missing)} to scale (keys are KEY or BLOCK:KEY, "
+                         f"BLOCK one of linear, vepd, wall)")
+    return "".join(out)
 
 
 def pyplot():

@@ -24,7 +24,7 @@ PACKAGES=(
   g++ make cmake pkg-config xz-utils
   lammps liblammps-dev openmpi-bin libopenmpi-dev
   libeigen3-dev libgtest-dev libbenchmark-dev
-  python3 python3-numpy python3-matplotlib
+  python3 python3-numpy python3-matplotlib python3-scipy    # scipy: tools/calibrate.py
   paraview python3-paraview xvfb xauth    # tests of tools/dump2vtk.py, render_paraview.py
 )
 

@@ -20,23 +20,6 @@ import tempfile
 import asphalt_io
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-AC10 = os.path.join(ROOT, "potentials", "AC10.vepd")
-
-
-def scaled_params(factors):
-    """AC10.vepd with keys multiplied: factors = {key: factor} (all values of the key in
-    every block) or {"block:key": factor} (only in blocks of that kind, e.g. wall:E)."""
-    out, block = [], ""
-    for line in open(AC10):
-        body, _, comment = line.partition("#")
-        tok = body.split()
-        if tok and tok[0] in ("material", "linear", "vepd", "wall"):
-            block = tok[0]
-        f = factors.get(tok[0], factors.get(f"{block}:{tok[0]}")) if tok else None
-        if f is not None:
-            line = "  " + tok[0] + " " + " ".join(repr(float(x) * f) for x in tok[1:]) + "\n"
-        out.append(line)
-    return "".join(out)
 
 
 def scaled_sample(src, dst, factor):
@@ -121,7 +104,7 @@ def run_case(lmp, sample, steps, name, work, dim=2):
     folder, infile, table, extra = deck(dim)
     pfile = os.path.join(work, f"{name}.vepd")
     with open(pfile, "w") as f:
-        f.write(scaled_params(factors))
+        f.write(asphalt_io.scaled_params(factors))
     dt = var.get("dt", 1e-6)
     if "diameter" in var:
         scaled = os.path.join(work, f"{name}.data")

@@ -21,6 +21,10 @@ if(ASPHALT_DEM_WITH_LAMMPS)
   endif()
   add_test(NAME tools.reproduce_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reproduce_quick.sh $<TARGET_FILE:lmp>)
   set_tests_properties(tools.reproduce_quick PROPERTIES LABELS "tools" TIMEOUT 600)
+  # issue 20: tools/calibrate.py recovers a synthetic target (two parameters, small sample)
+  add_test(NAME tools.calibrate COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate.py
+                                        --lmp $<TARGET_FILE:lmp>)
+  set_tests_properties(tools.calibrate PROPERTIES LABELS "tools" TIMEOUT 600)
   foreach(case convert render)
     add_test(NAME tools.dump2vtk.${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_dump2vtk.py ${case}

@@ -204,5 +204,29 @@ for bad in ("env:", "env:NOT_SET_ASPHALT_X"):
     except Exception as e:    # argparse.ArgumentTypeError: argparse prints it as the option's error
         check(f"path_arg({bad!r}) refused: {e}", "env" in str(e))
 
+# read_csv: a target curve (tools/calibrate.py): comment lines, a header, numbers
+c = asphalt_io.read_csv(write("t.csv", "# made by hand\nt, rut\n1,0.5\n2, 0.75\n"))
+check("read_csv: names from the header, comments skipped, spaces trimmed",
+      c.names == ["t", "rut"] and list(c["rut"]) == [0.5, 0.75])
+for text, msg in [("1,2\n3,4\n", "the first line is numbers"), ("t,rut\n1,x\n", "line 2: expected 2 numbers"),
+                  ("t,t\n1,2\n", "a column named twice"), ("# only\n", "no header line")]:
+    try:
+        asphalt_io.read_csv(write("bad.csv", text))
+        check(f"read_csv refuses: {msg}", False)
+    except asphalt_io.InputError as e:
+        check(f"read_csv refuses: {e}", msg in str(e))
+
+# scaled_params: keys multiplied by block, a missing key refused
+text = asphalt_io.scaled_params({"vepd:E_km": 2.0, "wall:mu": 0.5})
+rows = [ln.partition("#")[0].split() for ln in text.splitlines() if ln.split() and ln.split()[0] in ("E_km", "mu")]
+check("scaled_params: E_km x 2 in the vepd blocks (160 MPa -> 320 MPa), wall mu x 0.5, linear mu kept",
+      ["320000000.0", "32000000.0", "640000.0"] in [r[1:] for r in rows] and ["0.1"] in [r[1:] for r in rows]
+      and ["0.5"] in [r[1:] for r in rows] and "# x 2.0: Table 2, mastic-mastic, E_km" in text)
+try:
+    asphalt_io.scaled_params({"vepd:nothing": 2.0})
+    check("scaled_params refuses a key the file does not have", False)
+except asphalt_io.InputError as e:
+    check(f"scaled_params refuses a key the file does not have ({e})", "no vepd:nothing to scale" in str(e))
+
 shutil.rmtree(work, ignore_errors=True)
 check.finish()
