@@ -23,7 +23,7 @@ ComputeVepdBonds::ComputeVepdBonds(LAMMPS *lmp, int narg, char **arg) :
   // that invoke one (thermo, fix ave/time, fix print, dumps schedule them)
   peflag = 1;
   timeflag = 1;
-  size_vector = PairGranVepd::NCOUNT * (pair->ncategories() + 1) + PairGranVepd::NSTATS;
+  size_vector = expected_size();
   vector = new double[size_vector];
   for (int k = 0; k < size_vector; k++) vector[k] = 0.0;
 }
@@ -37,7 +37,7 @@ void ComputeVepdBonds::init()
 {
   pair = PairGranVepd::find(lmp);
   if (!pair) error->all(FLERR, "Compute vepd/bonds needs pair_style gran/vepd");
-  if (PairGranVepd::NCOUNT * (pair->ncategories() + 1) + PairGranVepd::NSTATS != size_vector)
+  if (expected_size() != size_vector)
     error->all(FLERR, "Compute vepd/bonds: the contact categories changed; define the compute again");
 }
 
@@ -55,4 +55,13 @@ void ComputeVepdBonds::compute_vector()
   const int nc = (int) c.size();
   for (int k = 0; k < nc; k++) vector[k] = c[k];
   for (int k = 0; k < PairGranVepd::NSTATS; k++) vector[nc + k] = s[k];
+  const std::vector<double> st = pair->global_state();
+  for (int k = 0; k < (int) st.size(); k++) vector[nc + PairGranVepd::NSTATS + k] = st[k];
+}
+
+// the counts, the numerics, then the damage means and touching pairs (appended later:
+// the earlier indices keep their meaning)
+int ComputeVepdBonds::expected_size() const
+{
+  return (PairGranVepd::NCOUNT + PairGranVepd::NSTATE) * (pair->ncategories() + 1) + PairGranVepd::NSTATS;
 }

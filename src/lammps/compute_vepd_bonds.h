@@ -18,6 +18,7 @@ class ComputeVepdBonds : public Compute {
   void compute_vector() override;
 
  private:
+  int expected_size() const;
   class PairGranVepd *pair;
 };
 

@@ -216,9 +216,7 @@ void PairGranVepd::build_categories()
   }
   const int nc = (int) categories.size();
   if ((int) created.size() != nc) created.assign(nc, 0.0);
-  intact_now.assign(nc, 0.0);
-  dve_now.assign(nc, 0.0);
-  dep_now.assign(nc, 0.0);
+  for (auto *v : {&intact_now, &dve_now, &dep_now, &dve_sum, &dep_sum, &touching_now}) v->assign(nc, 0.0);
 }
 
 void PairGranVepd::init_style()
@@ -549,9 +547,8 @@ void PairGranVepd::reset_tallies()
     for (int i = 0; i < nall; i++) tally[i][A_BROKEN] = 0.0;
     return;
   }
-  for (auto &c : intact_now) c = 0.0;
-  for (auto &c : dve_now) c = 0.0;
-  for (auto &c : dep_now) c = 0.0;
+  for (auto *v : {&intact_now, &dve_now, &dep_now, &dve_sum, &dep_sum, &touching_now})
+    for (auto &c : *v) c = 0.0;
   if (nall > 0) memset(&tally[0][0], 0, sizeof(double) * (size_t) nall * NATOM);
 }
 
@@ -596,7 +593,16 @@ inline void PairGranVepd::count_intact(int i, int j, int cat, double d_ve, doubl
     intact_now[cat] += 1.0;
     if (d_ve > 0.0) dve_now[cat] += 1.0;
     if (d_ep > 0.0) dep_now[cat] += 1.0;
+    dve_sum[cat] += d_ve;
+    dep_sum[cat] += d_ep;
   }
+}
+
+// A pair that touches and is not an intact bond (never bonded, or broken), once per pair
+// as count_intact.
+inline void PairGranVepd::count_touching(int i, int j, int cat)
+{
+  if (eval_newton || j < eval_nlocal || atom->tag[i] < atom->tag[j]) touching_now[cat] += 1.0;
 }
 
 void PairGranVepd::bond_gap_error(int i, int j, const vepd::Contact &c, const double *hist,
@@ -647,6 +653,9 @@ inline void PairGranVepd::pair_step(int i, int j, double *hist, int &touch, cons
   vepd::ContactResult res;
   c->compute_kind<DIM, PAIR>(hist, g, c->constants_of<DIM, PAIR>(g.Ri, g.Rj), {atom->v[i], atom->omega[i]},
                              {atom->v[j], atom->omega[j]}, update->dt, history_update, res, &stats);
+  // (touching: the linear law acts, its overlap > 0; a broken bond's is measured from its reach)
+  if (eval_counts && !(res.bond_ran && !res.bond.broken) && c->linear_overlap(hist, g) > 0.0)
+    count_touching(i, j, c->id());
   if (res.bond_ran) {
     // a bond broken in compression at a gap pushes until r >= r0 (vepd::Contact::
     // begin_friction): keep r0 within the neighbour list's reach (never binds for a
@@ -1106,6 +1115,34 @@ std::vector<double> PairGranVepd::global_counts()
       out[NCOUNT * nc + k] += vals[k];
     }
   }
+  return out;
+}
+
+// Per category: the mean D_ve and D_ep of its intact bonds (0 without bonds) and its
+// touching pairs that are not intact bonds; then the same over every category.
+std::vector<double> PairGranVepd::global_state()
+{
+  const int nc = (int) categories.size();
+  std::vector<double> local(4 * nc), sum(4 * nc);
+  for (int c = 0; c < nc; c++) {
+    local[4 * c] = intact_now[c];
+    local[4 * c + 1] = dve_sum[c];
+    local[4 * c + 2] = dep_sum[c];
+    local[4 * c + 3] = touching_now[c];
+  }
+  MPI_Allreduce(local.data(), sum.data(), 4 * nc, MPI_DOUBLE, MPI_SUM, world);
+  std::vector<double> out(NSTATE * (nc + 1), 0.0);
+  double all[4] = {0.0, 0.0, 0.0, 0.0};
+  const auto put = [&](int at, const double *v) {
+    out[NSTATE * at + MEAN_DVE] = v[0] > 0.0 ? v[1] / v[0] : 0.0;
+    out[NSTATE * at + MEAN_DEP] = v[0] > 0.0 ? v[2] / v[0] : 0.0;
+    out[NSTATE * at + TOUCHING] = v[3];
+  };
+  for (int c = 0; c < nc; c++) {
+    put(c, &sum[4 * c]);
+    for (int k = 0; k < 4; k++) all[k] += sum[4 * c + k];
+  }
+  put(nc, all);
   return out;
 }
 

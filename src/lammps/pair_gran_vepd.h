@@ -56,6 +56,10 @@ class PairGranVepd : public Pair {
   // counts per category, global (summed over ranks on demand)
   enum { INTACT = 0, BROKEN, DAMAGED_VE, DAMAGED_EP, CREATED, NCOUNT };
   std::vector<double> global_counts();    // NCOUNT values per category, then the totals
+  // per category, then over all: the mean D_ve and D_ep of the intact bonds, and the
+  // touching pairs that are not intact bonds (the seed's aggregate lock-up, section 4.3)
+  enum { MEAN_DVE = 0, MEAN_DEP, TOUCHING, NSTATE };
+  std::vector<double> global_state();
   // numerics, summed over ranks since the start: bond updates, EP returns, EP
   // iterations, extra substeps, non-converged returns, VE-damage solves
   enum { NSTATS = 6 };
@@ -117,7 +121,8 @@ class PairGranVepd : public Pair {
   // bonds
   int bonds_created;                 // 1 once the first run made the bonds (restart)
   std::vector<double> created;       // bonds made, per category (restart)
-  std::vector<double> intact_now, dve_now, dep_now;    // this rank, last step
+  std::vector<double> intact_now, dve_now, dep_now;    // this rank, last counted step
+  std::vector<double> dve_sum, dep_sum, touching_now;  // (the same steps)
   vepd::Stats stats;
   double dt_last;
 
@@ -156,6 +161,7 @@ class PairGranVepd : public Pair {
   void count_bond_list();
   void count_intact(int i, int j, int cat, double d_ve, double d_ep);
   void count_break(int i, int j);
+  void count_touching(int i, int j, int cat);
   void begin_eval();
   void end_eval();
   vepd::BondList bondlist;                      // the intact bonds (eval_fast)

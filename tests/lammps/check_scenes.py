@@ -266,8 +266,53 @@ def scene(args, c, name):
         shutil.rmtree(work, ignore_errors=True)
 
 
+def diagnostics(args, c):
+    """The diagnostics of rut.dat (issue 20: touching aggregate-aggregate pairs, all touching
+    pairs that are not intact bonds, the mean D_ve and D_ep of the intact bonds; compute
+    vepd/bonds 29, 38, 36, 37) against the same quantities counted from the contacts of
+    bonds.dump (compute vepd/local) at the same steps, serial and on 2 ranks (a pair counts
+    once across ranks).  An unconfined run at 3000 N/m, so that bonds yield and break."""
+    work = tempfile.mkdtemp(prefix="asphalt-scene-diag-")
+    sample = make_sample(args, work)
+    extra = ("-var", "mscale", "1e4", "-var", "dt", "0", "-var", "load", "3000", "-var", "every", "5000",
+             "-var", "dump", "5000")
+    runs = {}
+    for np in (1, 2):
+        rows = run_deck(args, "unconfined", work, np, sample, f"np{np}", time="4", extra=extra)
+        frames = {f.step: f for f in asphalt_io.read_dump(os.path.join(work, f"np{np}.bonds.dump"))}
+        runs[np] = rows
+        worst, compared, damaged = 0.0, 0, False
+        for k, step in enumerate(rows["step"]):
+            f = frames.get(int(step))
+            if f is None:
+                continue
+            cat, bonded = f.columns.index("c_vl[3]"), f.columns.index("c_vl[4]")
+            dve, dep = f.columns.index("c_vl[7]"), f.columns.index("c_vl[8]")
+            unb = [r for r in f.rows if r[bonded] == 0]
+            bonds = [r for r in f.rows if r[bonded] == 1]
+            mean = lambda col: sum(r[col] for r in bonds) / len(bonds)
+            c.true(f"{np} rank(s), step {int(step)}: touching aggregate-aggregate pairs {rows['aa_touching'][k]:g} "
+                   f"= the dump's {sum(1 for r in unb if r[cat] == 1)}",
+                   rows["aa_touching"][k] == sum(1 for r in unb if r[cat] == 1))
+            c.true(f"{np} rank(s), step {int(step)}: touching pairs that are not bonds {rows['touching'][k]:g} "
+                   f"= the dump's {len(unb)}", rows["touching"][k] == len(unb))
+            for name, col in (("mean_dve", dve), ("mean_dep", dep)):
+                worst = max(worst, abs(rows[name][k] - mean(col)) / max(mean(col), 1e-12))
+            damaged = damaged or rows["mean_dep"][k] > 0.05
+            compared += 1
+        c.true(f"{np} rank(s): the mean D_ve and D_ep equal the dump's means over its intact bonds (largest "
+               f"relative difference {worst:.2g} over {compared} steps; rut.dat prints 7 digits)",
+               compared >= 4 and worst < 1e-5)
+        c.true(f"{np} rank(s): the bonds yield (mean D_ep {rows['mean_dep'][-1]:.3g} > 0.05) and break "
+               f"({rows['broken'][-1]:g} > 0)", damaged and rows["broken"][-1] > 0)
+    c.true("2 ranks: the same touching counts as serial",
+           runs[1]["aa_touching"] == runs[2]["aa_touching"] and runs[1]["touching"] == runs[2]["touching"])
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
 CASES = {"resume": resume, "dtfrac": dtfrac, "defaults": defaults, "stop_rut": stop_rut, "lost": lost,
-         "frames": frames, "gravity": gravity}
+         "frames": frames, "gravity": gravity, "diagnostics": diagnostics}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()
