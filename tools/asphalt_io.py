@@ -42,7 +42,8 @@ from collections import namedtuple
 # examples/common/wheel_tracking.in: its `fix print` titles
 RUT_COLUMNS = ("step t passes cycles rut_full rut_contact wheel_force wheel_contacts wall_left wall_right "
                "lateral_left lateral_right plate intact broken damaged_ve damaged_ep mm_intact mm_broken "
-               "am_intact am_broken nonconverged cpu disks aa_touching touching mean_dve mean_dep").split()
+               "am_intact am_broken nonconverged cpu disks aa_touching touching mean_dve mean_dep bulge_left bulge_right bulge_mean_left "
+               "bulge_mean_right").split()
 RIG_COLUMNS = ("step time wheel_y wheel_xlo wheel_xhi wheel_height plate_y plate_xlo plate_xhi wall_left_x "
                "wall_right_x confined wheel_force wall_left wall_right plate rut_full rut_contact").split()
 # PREFIX.rig3d.dat of the 3D decks (examples/common/wheel_tracking_3d.in)

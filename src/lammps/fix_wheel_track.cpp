@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -37,7 +38,7 @@ FixWheelTrack::FixWheelTrack(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), warned_full(false), wheel_clear(0.0), gauge_step(-1), nhist(0), store(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(asphalt_dem::CITE_SEED);
-  gauge_now[0] = gauge_now[1] = 0.0;
+  for (double &v : gauge_now) v = 0.0;
   rig.settings.dim = domain->dimension;    // 3: the rolling wheel (before the keywords: their units)
   if (!atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix wheel/track requires atom_style sphere (radius, omega, torque)");
@@ -255,7 +256,9 @@ void FixWheelTrack::post_force(int /*vflag*/)
   const rig::StepEvents ev = rig.after_contacts(update->ntimestep, update->dt);
   if (ev.spin_unstable) error->all(FLERR, rig::spin_unstable_error(rig, update->ntimestep, update->dt));
   if (ev.full) {
-    measure_gauges(rig.gauge_ref);
+    double measured[rig::NMEASURED];
+    measure_gauges(measured);
+    rig.set_outline_reference(measured);
     if (comm->me == 0) utils::logmesg(lmp, rig::full_load_message(rig, update->ntimestep));
   }
   if (ev.carried || ev.lagging) {
@@ -360,14 +363,22 @@ template <int DIM, int NS> void FixWheelTrack::contacts(bool update_history)
 }
 
 /* The sample's outline at the gauge height: the outermost particle edge within
-   gauge_y -+ band (edges[0] = leftmost x, edges[1] = rightmost x; +-inf if none). */
-void FixWheelTrack::measure_gauges(double edges[2])
+   gauge_y -+ band (measured[0] = leftmost x, [1] = rightmost x; +-inf if none); then the
+   same per bin of the outline over the height (2D). */
+void FixWheelTrack::measure_gauges(double measured[rig::NMEASURED])
 {
-  double lo[2], glo[2];
-  rig::local_outline(particles(), rig.geometry.gauge_y, rig.settings.gauge_band, lo);
-  MPI_Allreduce(lo, glo, 2, MPI_DOUBLE, MPI_MIN, world);
-  edges[0] = glo[0];
-  edges[1] = -glo[1];
+  double lo[rig::NMEASURED], glo[rig::NMEASURED];
+  const rig::LocalParticles p = particles();
+  rig::local_outline(p, rig.geometry.gauge_y, rig.settings.gauge_band, lo);
+  if (domain->dimension == 2)
+    rig::local_outline_profile(p, rig.profile_y0(), rig.profile_y1(), lo + 2);
+  else
+    for (int k = 2; k < rig::NMEASURED; k++) lo[k] = std::numeric_limits<double>::infinity();
+  MPI_Allreduce(lo, glo, rig::NMEASURED, MPI_DOUBLE, MPI_MIN, world);
+  for (int k = 0; k < rig::NMEASURED; k += 2) {
+    measured[k] = glo[k];
+    measured[k + 1] = -glo[k + 1];
+  }
 }
 
 double FixWheelTrack::compute_vector(int n)
@@ -398,6 +409,10 @@ void FixWheelTrack::restart(char *buf)
     const bool had_geometry = rig.unpack(list);
     const std::string msg = had_geometry ? rig::restart_geometry_warning(rig.settings, rig.geometry) : "";
     if (!msg.empty() && comm->me == 0) error->warning(FLERR, msg);
+    if (!rig.profile_restored && comm->me == 0)
+      error->warning(FLERR, "Fix wheel/track: the restart file was written by an earlier build without the "
+                            "outline over the height: bulge_left, bulge_right and their means stay 0 in this "
+                            "run (the gauges are restored)");
   } catch (rig::KeywordError &e) {
     error->all(FLERR, e.what());
   }

@@ -43,7 +43,7 @@ class FixWheelTrack : public Fix {
   bool warned_full;
   double wheel_clear;      // lowest wheel bottom that clears every particle (first set-up)
   bigint gauge_step;
-  double gauge_now[2];
+  double gauge_now[rig::NMEASURED];    // the atoms measured for the outputs (rig::NMEASURED)
   int nhist;               // history doubles per surface (vepd::Contact's WALL layout)
   class Fix *store;        // per atom NSURF * nhist (LAMMPS migrates, sorts, restarts it)
 
@@ -56,7 +56,7 @@ class FixWheelTrack : public Fix {
   void check_overlaps();
   void contacts_now(bool update_history);
   template <int DIM, int NS> void contacts(bool update_history);
-  void measure_gauges(double edges[2]);
+  void measure_gauges(double measured[rig::NMEASURED]);
   rig::LocalParticles particles() const;
 };
 

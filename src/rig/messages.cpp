@@ -75,7 +75,7 @@ std::string start_overlap_error(const double worst[NSURF], const RigSettings& st
 
 std::string full_load_message(const WheelTrack& r, std::int64_t step) {
   return "fix wheel/track: full load: the wheel carries " + carries(r) + " at step " + std::to_string(step) + " (loading time " +
-         g(r.clock.t, 6) + " s): the full load is applied, the reference of outputs rut, gauge_left, gauge_right\n";
+         g(r.clock.t, 6) + " s): the full load is applied, the reference of outputs rut, gauge_left, gauge_right, bulge_*\n";
 }
 
 std::string follow_message(const WheelTrack& r, bool carried, std::int64_t step, double dt) {
@@ -88,7 +88,7 @@ std::string follow_message(const WheelTrack& r, bool carried, std::int64_t step,
   return "Fix wheel/track: " + msg + ", below (1 - full/tol) = " + s(1.0 - st.load.full_tol) +
          " of it after full/wait = " + s(st.load.full_wait) + " s" +
          (st.load.cyclic ? " or at the end of the first pass" : "") +
-         ": the wheel lags the load (the full-load reference of outputs rut, gauge_left, gauge_right was taken "
+         ": the wheel lags the load (the full-load reference of outputs rut, gauge_left, gauge_right, bulge_* was taken "
          "when the full load was applied, at loading time " + g(r.program.full_load_time(), 6) +
          " s).  A load-controlled wheel on a sample creeping at v lags by K_c v dt / alpha (here " +
          g(R[Reactions::KC] * std::fabs(r.wheel_v) * dt / st.servo.alpha / r.force_scale(), 3) +

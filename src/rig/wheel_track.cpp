@@ -4,14 +4,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace rig {
 
 namespace {
 constexpr int RESTART_VERSION = 3;
-constexpr int RESTART_SIZE = 27;     // 2D
-constexpr int RESTART_SIZE_3D = 41;  // 3D: the 2D record, the stroke's state and rate, the wheel's spin and angle
+// (then the outline profile's reference, 2 OUTLINE_BINS values, in records of this build
+// on; the records before it are read with the profile unknown)
+constexpr int RESTART_SIZE_2D_V3 = 27;  // 2D
+constexpr int RESTART_SIZE_3D_V4 = 41;  // 3D: the 2D record, the stroke's state and rate, the wheel's spin and angle
 constexpr int RESTART_SIZE_3D_V3 = 39;  // 3D records of the builds before the free wheel (read: rolling)
+constexpr int RESTART_SIZE = RESTART_SIZE_2D_V3 + 2 * OUTLINE_BINS;
+constexpr int RESTART_SIZE_3D = RESTART_SIZE_3D_V4 + 2 * OUTLINE_BINS;
 constexpr double kTwoPi = 6.283185307179586;
 
 std::string g6(double v) { return Keywords::str(v); }
@@ -243,6 +248,10 @@ const std::array<OutputName, NOUT>& output_names() {
       {"wheel_radius", "3D: the wheel's radius (m)"},
       {"wheel_torque", "3D: the contacts' torque on the wheel about its axle, x (N m)"},
       {"wheel_angle", "3D: the angle the wheel has turned since the start (rad)"},
+      {"bulge_left", "the largest outward movement of the left side's outline over the height since full load (m)"},
+      {"bulge_right", "the largest outward movement of the right side's outline over the height since full load (m)"},
+      {"bulge_mean_left", "the mean outward movement of the left side's outline over the height (m)"},
+      {"bulge_mean_right", "the mean outward movement of the right side's outline over the height (m)"},
   }};
   return names;
 }
@@ -371,7 +380,9 @@ double wheel_clearance_3d(const double p[3], double R, double wx0, double wx1, d
 
 // ---- the rig's state ----
 
-WheelTrack::WheelTrack(const RigSettings& s) : settings(s), program(s.load) {}
+WheelTrack::WheelTrack(const RigSettings& s) : settings(s), program(s.load) {
+  for (double& v : profile_ref) v = std::numeric_limits<double>::quiet_NaN();
+}
 
 void WheelTrack::set_geometry(const RigGeometry& g, double wheel_bottom) {
   geometry = g;
@@ -524,7 +535,14 @@ StepEvents WheelTrack::after_contacts(std::int64_t step, double dt) {
   return ev;
 }
 
-double WheelTrack::output(int n, const double gauge_now[2]) const {
+void WheelTrack::set_outline_reference(const double measured[NMEASURED]) {
+  gauge_ref[0] = measured[0], gauge_ref[1] = measured[1];
+  for (int k = 0; k < 2 * OUTLINE_BINS; ++k) profile_ref[k] = measured[2 + k];
+  profile_restored = true;
+}
+
+double WheelTrack::output(int n, const double measured[NMEASURED]) const {
+  const double* gauge_now = measured;
   const double* r = reactions.s;
   const double t = force_scale();
   const bool started = clock.started;
@@ -546,6 +564,24 @@ double WheelTrack::output(int n, const double gauge_now[2]) const {
     case OUTLINE_RIGHT: {
       const double e = gauge_now[n - OUTLINE_LEFT];
       return geometry_set && std::isfinite(e) ? e : 0.0;
+    }
+    case BULGE_LEFT:
+    case BULGE_RIGHT:
+    case BULGE_MEAN_LEFT:
+    case BULGE_MEAN_RIGHT: {
+      // per bin, outward > 0 since the full load; bins empty then or now are left out
+      if (!full || settings.dim == 3) return 0.0;
+      const int side = (n - BULGE_LEFT) % 2;
+      double largest = -kInf, sum = 0.0;
+      int count = 0;
+      for (int k = 0; k < OUTLINE_BINS; ++k) {
+        const double now = measured[2 + 2 * k + side], ref = profile_ref[2 * k + side];
+        if (!std::isfinite(now) || !std::isfinite(ref)) continue;
+        const double d = side == 0 ? ref - now : now - ref;
+        largest = std::max(largest, d), sum += d, ++count;
+      }
+      if (count == 0) return 0.0;
+      return n <= BULGE_RIGHT ? largest : sum / count;
     }
     case TEST_TIME: return started ? passes() * 60.0 / settings.load.passes_per_min : 0.0;
     case PLATE_FY: return r[Reactions::PFY] / t;
@@ -606,6 +642,7 @@ std::vector<double> WheelTrack::pack() const {
     list.insert(list.end(), {g.sample_zlo, g.sample_zhi, g.wheel_zmid, g.travel, g.wheel_r, wheel_z, wheel_vz,
                              t_full, mid_passes, y_mid_first, y_mid_last, settings.load.passes_per_min,
                              spin(), angle()});  // (the spin and angle of either mode: a resumed run may change it)
+  list.insert(list.end(), profile_ref, profile_ref + 2 * OUTLINE_BINS);
   return list;
 }
 
@@ -618,8 +655,10 @@ bool WheelTrack::unpack(const double* list) {
                        std::to_string(RESTART_VERSION) + ": the wall contacts' history is stored differently); "
                        "continue it with the build that wrote it, or start again from the data file");
   const int size = settings.dim == 3 ? RESTART_SIZE_3D : RESTART_SIZE;
-  const bool before_spin = settings.dim == 3 && (int) list[1] == RESTART_SIZE_3D_V3;
-  if ((int) list[1] != size && !before_spin)
+  const int got = (int) list[1];
+  const bool before_spin = settings.dim == 3 && got == RESTART_SIZE_3D_V3;
+  const bool before_profile = got == (settings.dim == 3 ? RESTART_SIZE_3D_V4 : RESTART_SIZE_2D_V3) || before_spin;
+  if (got != size && !before_profile)
     throw KeywordError("Fix wheel/track: corrupt restart data (" + std::to_string((int) list[1]) + " values, " +
                        std::to_string(size) + " expected for the " + std::to_string(settings.dim) + "D rig)");
   int m = 2;
@@ -664,6 +703,9 @@ bool WheelTrack::unpack(const double* list) {
       wheel_angle = list[m++];
     }
   }
+  for (int k = 0; k < 2 * OUTLINE_BINS; ++k)
+    profile_ref[k] = before_profile ? std::numeric_limits<double>::quiet_NaN() : list[m++];
+  profile_restored = !before_profile || !full;  // (before the event: measured at it)
   surfaces_.clear();  // rebuilt from the restored geometry
   if (geometry_set) place_wheel();
   return geometry_set;
@@ -709,6 +751,25 @@ void local_outline(const LocalParticles& p, double gy, double band, double lo[2]
     const double half = std::sqrt(R * R - dy * dy);
     lo[0] = std::min(lo[0], x[0] - half);
     lo[1] = std::min(lo[1], -(x[0] + half));
+  });
+}
+
+void local_outline_profile(const LocalParticles& p, double y0, double y1, double lo[2 * OUTLINE_BINS]) {
+  for (int k = 0; k < 2 * OUTLINE_BINS; ++k) lo[k] = kInf;
+  const double h = (y1 - y0) / OUTLINE_BINS;
+  if (!(h > 0.0)) return;
+  p.each([&](const double* x, double R) {
+    // the bins that the particle's height [y - R, y + R] reaches into
+    const int k0 = std::max(0, (int) std::floor((x[1] - R - y0) / h));
+    const int k1 = std::min(OUTLINE_BINS - 1, (int) std::floor((x[1] + R - y0) / h));
+    for (int k = k0; k <= k1; ++k) {
+      const double b0 = y0 + k * h, b1 = b0 + h;
+      const double dy = std::max(0.0, std::max(b0 - x[1], x[1] - b1));  // centre to the bin
+      if (dy >= R) continue;
+      const double half = std::sqrt(R * R - dy * dy);
+      lo[2 * k] = std::min(lo[2 * k], x[0] - half);
+      lo[2 * k + 1] = std::min(lo[2 * k + 1], -(x[0] + half));
+    }
   });
 }
 

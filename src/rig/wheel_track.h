@@ -109,6 +109,14 @@ void local_wheel_cover(const LocalParticles& p, double wx0, double wx1, double c
                        double wz = 0.0);
 // the outline at the gauge height gy +- band: {leftmost edge, -rightmost edge} (MIN).
 void local_outline(const LocalParticles& p, double gy, double band, double lo[2]);
+// The outline over the sample's height (issue 20: a side that bulges above or below the
+// gauges' band): [y0, y1] in OUTLINE_BINS equal bins, per bin {leftmost edge, -rightmost
+// edge} of the particles reaching into it (MIN; +inf for an empty bin).
+constexpr int OUTLINE_BINS = 10;
+void local_outline_profile(const LocalParticles& p, double y0, double y1, double lo[2 * OUTLINE_BINS]);
+// What the adapter measures from the atoms when a measured output is read: the gauges'
+// outline {left x, right x}, then the profile's {left x, right x} per bin (+-inf: none).
+constexpr int NMEASURED = 2 + 2 * OUTLINE_BINS;
 
 // The reactions of one step, summed over the atoms (identical on every rank after the
 // adapter's sum); forces on the slab of thickness t.
@@ -142,6 +150,8 @@ enum Output {
   // 3D (0 in 2D)
   WHEEL_Z, WHEEL_VZ, WHEEL_OMEGA, RUT_MID, MID_PASSES, WHEEL_FZ, END_LO_FZ, END_HI_FZ, PATCH_AREA,
   PATCH_PRESSURE, WHEEL_R, WHEEL_TORQUE, WHEEL_ANGLE,
+  // the outline over the height (2D; 0 in 3D): largest and mean outward movement of a bin
+  BULGE_LEFT, BULGE_RIGHT, BULGE_MEAN_LEFT, BULGE_MEAN_RIGHT,
   NOUT
 };
 struct OutputName {
@@ -154,7 +164,8 @@ const std::array<OutputName, NOUT>& output_names();
 std::string output_variable(const std::string& fix_id, int n, bool define);
 // the outputs that measure the atoms (the gauges, the outlines): computed when read
 inline bool measured_output(int n) {
-  return n == GAUGE_LEFT || n == GAUGE_RIGHT || n == OUTLINE_LEFT || n == OUTLINE_RIGHT;
+  return n == GAUGE_LEFT || n == GAUGE_RIGHT || n == OUTLINE_LEFT || n == OUTLINE_RIGHT ||
+         (n >= BULGE_LEFT && n <= BULGE_MEAN_RIGHT);
 }
 
 // What happened in a step (for the adapter's messages).
@@ -180,6 +191,8 @@ class WheelTrack {
   bool followed = false;                 // ... and the wheel has carried it (or lagged past full/wait)
   double y_full = 0.0;                   // wheel bottom at the event
   double gauge_ref[2] = {0.0, 0.0};      // the sample's outline at the gauge height then
+  double profile_ref[2 * OUTLINE_BINS];  // ... and over the height (NaN: unknown, a restart of an older build)
+  bool profile_restored = true;          // false after such a restart: the bulge outputs stay 0
   double load_now = 0.0;
   Reactions reactions;
   // 3D: the wheel's axis along the travel (z), its velocity and spin (rolling without slip);
@@ -243,7 +256,13 @@ class WheelTrack {
     return (n == GAUGE_LEFT || n == GAUGE_RIGHT) ? full : measured_output(n) && geometry_set;
   }
   // outputs other than the gauges' (those need the atoms: the adapter measures them)
-  double output(int n, const double gauge_now[2]) const;
+  // measured: the NMEASURED values of the atoms now (the measured outputs read them)
+  double output(int n, const double measured[NMEASURED]) const;
+  // the profile's bins: [plate, sample top] of the set-up
+  double profile_y0() const { return geometry.plate_y; }
+  double profile_y1() const { return geometry.sample_ytop; }
+  // the references of the full-load event from the atoms measured then
+  void set_outline_reference(const double measured[NMEASURED]);
   // the global restart record (version, size, geometry, the wheel's and the clock's state)
   std::vector<double> pack() const;
   // throws KeywordError on another version or size; returns true if the record had geometry

@@ -217,7 +217,7 @@ endforeach()
 # --- the seed's scene decks on a small generated sample, serial and 2 ranks -------------
 deck_check(scene.confined check_scenes.py confined mpi scene)
 deck_check(scene.unconfined check_scenes.py unconfined mpi scene)
-foreach(case resume dtfrac defaults stop_rut lost frames gravity diagnostics)
+foreach(case resume dtfrac defaults stop_rut lost frames gravity diagnostics outline)
   deck_check(scene.${case} check_scenes.py ${case} scene)
 endforeach()
 

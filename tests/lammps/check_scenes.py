@@ -311,8 +311,74 @@ def diagnostics(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
+def outline_profile(frame, y0, y1, bins=10):
+    """Per bin of [y0, y1], the leftmost and rightmost disk edge reaching into it (the
+    chord at the bin's nearer edge), from a dump frame; None for an empty bin."""
+    cx, cy, cr = (frame.columns.index(k) for k in ("x", "y", "radius"))
+    h = (y1 - y0) / bins
+    out = [[None, None] for _ in range(bins)]
+    for r in frame.rows:
+        x, y, R = r[cx], r[cy], r[cr]
+        for k in range(bins):
+            b0, b1 = y0 + k * h, y0 + (k + 1) * h
+            dy = max(0.0, b0 - y, y - b1)
+            if dy >= R:
+                continue
+            half = math.sqrt(R * R - dy * dy)
+            lo, hi = out[k]
+            out[k] = [x - half if lo is None else min(lo, x - half), x + half if hi is None else max(hi, x + half)]
+    return out
+
+
+def outline(args, c):
+    """fix wheel/track's bulge outputs (the lateral deformation over the sample's height,
+    issue 20) against the same measurement made here from the atoms dump: the first run
+    finds the full-load step S, the second (the same run, deterministic) dumps every S
+    steps, so that a frame holds the reference; unconfined at 3000 N/m, serial and 2 ranks."""
+    work = tempfile.mkdtemp(prefix="asphalt-scene-outline-")
+    sample = make_sample(args, work)
+    base = ("-var", "mscale", "1e4", "-var", "dt", "0", "-var", "load", "3000")
+    run_deck(args, "unconfined", work, 1, sample, "probe", time="0.05", extra=base)
+    with open(os.path.join(work, "probe.log")) as f:
+        m = re.search(r"full load: .* at step (\d+) ", f.read())
+    c.true("the probe run reports its full-load step", m is not None)
+    S = int(m.group(1))
+    for np in (1, 2):
+        rows = run_deck(args, "unconfined", work, np, sample, f"np{np}", time="3",
+                        extra=base + ("-var", "every", str(S), "-var", "dump", str(S)))
+        frames = {f.step: f for f in asphalt_io.read_dump(os.path.join(work, f"np{np}.atoms.dump"))}
+        rig = asphalt_io.read_rig(os.path.join(work, f"np{np}.rig.dat"))
+        first = rig[min(rig)]
+        # the bins span the plate (its top at set-up) to the sample's top at set-up
+        y0 = first["plate_y"]
+        f0 = frames[0]
+        cy, cr = f0.columns.index("y"), f0.columns.index("radius")
+        y1 = max(r[cy] + r[cr] for r in f0.rows)
+        ref = outline_profile(frames[S], y0, y1)
+        worst, compared, largest = 0.0, 0, 0.0
+        for k, step in enumerate(rows["step"]):
+            if int(step) <= S or int(step) not in frames:
+                continue
+            now = outline_profile(frames[int(step)], y0, y1)
+            for side, name in ((0, "left"), (1, "right")):
+                moves = [(ref[b][0] - now[b][0]) if side == 0 else (now[b][1] - ref[b][1])
+                         for b in range(10) if ref[b][side] is not None and now[b][side] is not None]
+                want = {"bulge_" + name: max(moves), "bulge_mean_" + name: sum(moves) / len(moves)}
+                for col, v in want.items():
+                    worst = max(worst, abs(rows[col][k] - v))
+                largest = max(largest, want["bulge_" + name])
+            compared += 1
+        c.true(f"{np} rank(s): bulge_left/right and their means equal the dump's outline over 10 bins "
+               f"(largest difference {worst:.2g} m over {compared} rows; the dump prints 10 digits)",
+               compared >= 5 and worst < 1e-9)
+        c.true(f"{np} rank(s): a side moves out (largest bulge {1e3 * largest:.3f} mm > 0.01 mm)", largest > 1e-5)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
 CASES = {"resume": resume, "dtfrac": dtfrac, "defaults": defaults, "stop_rut": stop_rut, "lost": lost,
-         "frames": frames, "gravity": gravity, "diagnostics": diagnostics}
+         "frames": frames, "gravity": gravity, "diagnostics": diagnostics,
+         "outline": outline}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()

@@ -106,6 +106,8 @@ class Checker:
         self.count += 1
         if not cond:
             self.failures.append(what)
+        elif os.environ.get("ASPHALT_TEST_VERBOSE"):
+            print("ok:", what)
 
     def finish(self):
         for f in self.failures:

@@ -507,7 +507,7 @@ TEST(WheelTrack, ThreeDimensionalStrokeAndMiddleStation) {
     r.wheel_y = 0.026 - 1e-6 * n;  // a sinking wheel (the servo is tested in 2D)
     r.after_contacts(n, dt);
   }
-  const double none[2] = {0.0, 0.0};
+  const double none[NMEASURED] = {};
   EXPECT_EQ(r.output(MID_PASSES, none), 4.0);
   EXPECT_NEAR(r.output(PASSES, none), 4.0, 2 * 2 * f * dt);
   EXPECT_NEAR(r.output(RUT_MID, none), 1e-6 * (steps * 7.0 / 8.0 - steps / 8.0), 2e-6);
@@ -573,8 +573,18 @@ TEST(WheelTrack, ThreeDimensionalRestartRoundTrip) {
   a.clock.advance(5000);
   a.full = true, a.t_full = 0.1, a.mid_passes = 3, a.y_mid_first = 0.0259, a.y_mid_last = 0.0255;
   a.move_wheel(1e-4);
+  double ref[NMEASURED];
+  for (int k = 0; k < NMEASURED; k++) ref[k] = 0.001 * k;
+  a.set_outline_reference(ref);
   const std::vector<double> rec = a.pack();
-  EXPECT_EQ(rec.size(), 41u);
+  EXPECT_EQ(rec.size(), 61u);  // 41, then the outline profile's reference (2D only; kept alike)
+  {
+    std::vector<double> v4(rec.begin(), rec.begin() + 41);
+    v4[1] = 41.0;
+    WheelTrack w(st);
+    EXPECT_TRUE(w.unpack(v4.data()));  // the free wheel's build, before the profile
+    EXPECT_DOUBLE_EQ(w.spin(), a.spin());
+  }
   WheelTrack b(st);
   EXPECT_TRUE(b.unpack(rec.data()));
   EXPECT_EQ(b.pack(), rec);
@@ -595,7 +605,7 @@ TEST(WheelTrack, ThreeDimensionalRestartRoundTrip) {
   EXPECT_TRUE(o.unpack(old.data()));
   EXPECT_DOUBLE_EQ(o.spin(), a.spin());
   EXPECT_NEAR(o.angle(), a.angle(), 1e-12);
-  const double none[2] = {0.0, 0.0};
+  const double none[NMEASURED] = {};
   for (int n = 0; n < NOUT; n++) EXPECT_DOUBLE_EQ(b.output(n, none), a.output(n, none)) << output_names()[n].name;
   EXPECT_NEAR(b.output(RUT_MID, none), 0.0004, 1e-15);
   // a 2D record in a 3D rig (and back) is refused
@@ -635,7 +645,7 @@ TEST(WheelTrack, FreeWheelSpinsUnderTheContactsTorque) {
   tally_reaction(WHEEL, f, 1000.0, sums, arm);
   EXPECT_DOUBLE_EQ(sums[Reactions::WTX], st.wheel_r * 2.0);
   EXPECT_DOUBLE_EQ(sums[Reactions::WKR], 1000.0 * st.wheel_r * st.wheel_r);
-  const double none[2] = {0.0, 0.0};
+  const double none[NMEASURED] = {};
   for (int n = 1; n <= 10; ++n) {
     const StepEvents ev = r.after_contacts(n, dt);
     EXPECT_FALSE(ev.spin_unstable);
@@ -746,12 +756,24 @@ TEST(WheelTrack, RestartRecordRoundTrip) {
   a.wheel_v = -0.01;
   a.clock.start(10, 1e-5);
   a.clock.advance(510);
-  a.full = true, a.y_full = 0.049, a.y_first = 0.0499, a.gauge_ref[0] = -0.11, a.gauge_ref[1] = 0.11;
+  a.full = true, a.y_full = 0.049, a.y_first = 0.0499;
+  double ref[NMEASURED];
+  for (int k = 0; k < NMEASURED; k++) ref[k] = (k % 2 ? 0.11 : -0.11) + 1e-4 * k;
+  a.set_outline_reference(ref);
   const std::vector<double> rec = a.pack();
   WheelTrack b;
   EXPECT_TRUE(b.unpack(rec.data()));
   EXPECT_EQ(b.pack(), rec);
-  const double none[2] = {0.0, 0.0};
+  EXPECT_TRUE(b.profile_restored);
+  // a record of the builds before the outline profile (27 values): read, the profile unknown
+  std::vector<double> before(rec.begin(), rec.begin() + 27);
+  before[1] = 27.0;
+  WheelTrack o;
+  EXPECT_TRUE(o.unpack(before.data()));
+  EXPECT_FALSE(o.profile_restored);
+  EXPECT_DOUBLE_EQ(o.gauge_ref[1], b.gauge_ref[1]);
+  EXPECT_EQ(o.output(BULGE_LEFT, ref), 0.0);
+  const double none[NMEASURED] = {};
   for (int n = 0; n < NOUT; n++) EXPECT_DOUBLE_EQ(b.output(n, none), a.output(n, none)) << output_names()[n].name;
   EXPECT_DOUBLE_EQ(b.output(RUT_FULL, none), 0.049 - 0.05);
   const double newer[2] = {7.0, 27.0}, older[2] = {2.0, 26.0};
@@ -815,6 +837,48 @@ TEST(WheelTrack, LocalReductions) {
   EXPECT_EQ(out[0], kInf);
 }
 
+// The outline over the height: each bin sees the particles that reach into it, by the
+// chord at the bin's nearest edge; the bulge outputs are the largest and the mean outward
+// movement of the bins since the full load, bins empty then or now left out.
+TEST(WheelTrack, OutlineOverTheHeight) {
+  // bins of 1 mm over [0, 0.01]: a disk centred in bin 2, one reaching from bin 6 into 7
+  double xy[3][3] = {{0.001, 0.0025, 0}, {0.05, 0.0062, 0}, {0.02, 0.0095, 0}};
+  double* x[3] = {xy[0], xy[1], xy[2]};
+  const double R[3] = {0.0004, 0.0009, 0.0003};
+  const int mask[3] = {1, 1, 1};
+  const LocalParticles p{3, 2, x, R, mask, 1};
+  double lo[2 * OUTLINE_BINS];
+  local_outline_profile(p, 0.0, 0.01, lo);
+  EXPECT_NEAR(lo[2 * 2], 0.001 - 0.0004, 1e-15);                // bin 2 holds the first centre
+  EXPECT_NEAR(-lo[2 * 2 + 1], 0.001 + 0.0004, 1e-15);
+  const double dy = 0.007 - 0.0062;                               // the second reaches bin 7 by 0.1 mm
+  EXPECT_NEAR(-lo[2 * 7 + 1], 0.05 + std::sqrt(0.0009 * 0.0009 - dy * dy), 1e-15);
+  EXPECT_NEAR(lo[2 * 5], 0.05 - std::sqrt(0.0009 * 0.0009 - 0.0002 * 0.0002), 1e-15);  // and bin 5 from above
+  EXPECT_NEAR(lo[2 * 6], 0.05 - 0.0009, 1e-15);
+  EXPECT_EQ(lo[2 * 4], kInf);                                      // nobody in bins 0, 1, 4, 8
+  EXPECT_EQ(lo[0], kInf);
+  EXPECT_EQ(lo[2 * 8], kInf);
+  EXPECT_NEAR(lo[2 * 9], 0.02 - 0.0003, 1e-15);
+
+  WheelTrack r;
+  RigGeometry g;
+  g.plate_xlo = -0.3, g.plate_xhi = 0.3, g.gauge_y = 0.005;
+  r.set_geometry(g, 0.01);
+  double ref[NMEASURED], now[NMEASURED];
+  for (int k = 0; k < NMEASURED; k++) ref[k] = now[k] = kInf;
+  ref[2 + 2 * 3] = -0.1, ref[2 + 2 * 4] = -0.1, ref[2 + 2 * 5] = -0.1;  // left edges of bins 3-5
+  ref[2 + 2 * 3 + 1] = 0.1;                                           // a right edge of bin 3
+  r.set_outline_reference(ref);
+  now[2 + 2 * 3] = -0.101, now[2 + 2 * 4] = -0.104, now[2 + 2 * 6] = -0.2;  // bin 5 emptied, 6 new
+  now[2 + 2 * 3 + 1] = 0.0995;                                             // the right side moved in
+  EXPECT_EQ(r.output(BULGE_LEFT, now), 0.0);  // before the full load: 0
+  r.full = true;
+  EXPECT_NEAR(r.output(BULGE_LEFT, now), 0.004, 1e-15);
+  EXPECT_NEAR(r.output(BULGE_MEAN_LEFT, now), 0.0025, 1e-15);
+  EXPECT_NEAR(r.output(BULGE_RIGHT, now), -0.0005, 1e-15);
+  EXPECT_NEAR(r.output(BULGE_MEAN_RIGHT, now), -0.0005, 1e-15);
+}
+
 }  // namespace
 
 // ---- what the fix says (src/rig/messages) ----
@@ -852,7 +916,7 @@ TEST(Messages, RestartAndFullLoad) {
   r.clock.t = 0.0123;
   EXPECT_EQ(full_load_message(r, 1234),
             "fix wheel/track: full load: the wheel carries 693 N/m of the load 700 N/m at step 1234 (loading time "
-            "0.0123 s): the full load is applied, the reference of outputs rut, gauge_left, gauge_right\n");
+            "0.0123 s): the full load is applied, the reference of outputs rut, gauge_left, gauge_right, bulge_*\n");
   EXPECT_EQ(follow_message(r, true, 1234, 4e-6).rfind("fix wheel/track: the wheel carries 693 N/m", 0), 0u);
   const std::string lag = follow_message(r, false, 1234, 4e-6);
   EXPECT_NE(lag.find("below (1 - full/tol) = 0.99 of it"), std::string::npos) << lag;
