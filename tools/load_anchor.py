@@ -1,0 +1,177 @@
+#!/usr/bin/env python3
+"""Anchor the wheel load on the seed's three times (issue 20, item 2): a load sweep of the
+203.3 mm unconfined scene (with confined twins over the first 100 s) read against what
+the seed says of its unconfined test, section 4.2:
+
+  t_div    "similar to the confined test ... up to 50 s": the last time at which the
+           unconfined rut depth is within --div (10 %) of the confined one at the same
+           load, after which it stays more than that above it (target 50 s);
+  t_flow   "until 200 s ... the movement is dominant in the vertical direction", later
+           "the horizontal movement becomes significant": our proxy is the onset of the
+           tertiary stage, the flow number of the rut depth (minimum smoothed rate,
+           tools/flow_number.py; target 200 s);
+  t_crack  "cracks clearly seen" at 480 s (Fig. 11): our proxy is the time at which
+           --crack (5 %) of the bonds made have broken (target 480 s).
+
+The proxies and the thresholds are ours; the seed gives the times only (its lab curves,
+Fig. 8, are a picture).  For each proxy the load that meets its target is interpolated
+in log(load)-log(time) between the swept loads; the study's load is the median of the
+three, and their range is the anchor's spread.
+
+  load_anchor.py DIR [--json OUT.json] [--png OUT.png] [--div 0.1] [--crack 0.05]
+
+DIR holds unconfined_203_s1_L<load>.rut.dat (the unconfined runs, to 600 s or 20 mm) and
+confined_203_s1_L<load>.rut.dat (100 s), as tools/reproduce_study.sh --anchor writes."""
+
+import argparse
+import glob
+import json
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+import asphalt_io
+import flow_number
+
+TARGETS = {"t_div": 50.0, "t_flow": 200.0, "t_crack": 480.0}
+SKIP = 1.0    # s: the take-up of the load, before the curves mean anything
+
+
+def divergence_time(unc, conf, div):
+    """The last time within the confined run at which unc <= (1 + div) conf; None if the
+    unconfined rut depth never leaves the band there (then t_div > the confined run)."""
+    t = conf["t"]
+    keep = t > SKIP
+    t, c = t[keep], conf["rut_contact"][keep]
+    u = np.interp(t, unc["t"], unc["rut_contact"])
+    inside = u <= (1.0 + div) * c
+    if inside.all() or t[-1] > unc["t"][-1]:
+        return None, float(t[-1])
+    if not inside.any():
+        return float(t[0]), float(t[-1])
+    return float(t[np.nonzero(inside)[0][-1]]), float(t[-1])
+
+
+def crack_time(unc, crack):
+    made = unc["intact"][0] + unc["broken"][0]
+    hit = np.nonzero(unc["broken"] >= crack * made)[0]
+    return (float(unc["t"][hit[0]]) if len(hit) else None), int(made)
+
+
+def finished(log):
+    with open(log, errors="replace") as f:
+        return "wheel-tracking run done" in f.read()
+
+
+def measure(d, load, div, crack):
+    unc = asphalt_io.read_table(os.path.join(d, f"unconfined_203_s1_L{load:g}.rut.dat"))
+    keep = unc["t"] > SKIP
+    t, rut = unc["t"][keep], 1e3 * unc["rut_contact"][keep]
+    if len(t) < 20:
+        raise asphalt_io.InputError(f"{d}: the unconfined run at {load:g} N/m has {len(t)} rows after the take-up")
+    fn = flow_number.flow_numbers(t, rut)["rate"]
+    row = {"load": load, "t_end": float(unc["t"][-1]), "rut_end_mm": float(1e3 * unc["rut_contact"][-1]),
+           "t_flow": None if fn["at_edge"] else float(fn["flow_number"])}
+    row["t_crack"], row["bonds_made"] = crack_time(unc, crack)
+    row["broken_end"] = int(unc["broken"][-1])
+    hit20 = np.nonzero(unc["rut_contact"] >= 0.02)[0]
+    row["t_20mm"] = float(unc["t"][hit20[0]]) if len(hit20) else None
+    cpath = os.path.join(d, f"confined_203_s1_L{load:g}.rut.dat")
+    if os.path.exists(cpath):
+        row["t_div"], row["t_div_within"] = divergence_time(unc, asphalt_io.read_table(cpath), div)
+    else:
+        row["t_div"], row["t_div_within"] = None, None
+    return row
+
+
+def load_for(rows, key):
+    """The load at which the proxy meets its target: log-log interpolation between the two
+    swept loads that bracket it (times fall as the load rises); None when not bracketed."""
+    pts = [(r["load"], r[key]) for r in rows if r[key] is not None]
+    target = TARGETS[key]
+    for (l0, t0), (l1, t1) in zip(pts, pts[1:]):
+        if (t0 - target) * (t1 - target) <= 0 and t0 != t1:
+            w = math.log(target / t0) / math.log(t1 / t0)
+            return math.exp(math.log(l0) + w * math.log(l1 / l0))
+    return None
+
+
+def plot(rows, png):
+    plt = asphalt_io.pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for k, (key, label) in enumerate((("t_div", "unconfined leaves the confined (+10 %)"),
+                                      ("t_flow", "flow number (vertical, min rate)"),
+                                      ("t_crack", "5 % of the bonds broken"))):
+        pts = [(r["load"], r[key]) for r in rows if r[key] is not None]
+        if pts:
+            ax.plot(*zip(*pts), "o-", color=f"C{k}", label=label)
+        ax.axhline(TARGETS[key], color=f"C{k}", ls=":", lw=1)
+        ax.text(rows[-1]["load"], TARGETS[key], f" seed: {TARGETS[key]:g} s", color=f"C{k}", va="bottom",
+                ha="right", fontsize=8)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("wheel load (N/m)")
+    ax.set_ylabel("time (s of loading)")
+    ax.set_title("203.3 mm unconfined, seed 1: the seed's three times against the load", fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3, which="both")
+    asphalt_io.save_figure(fig, png)
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("dir")
+    p.add_argument("--div", type=float, default=0.1, help="the band of t_div (default 0.1: 10 %%)")
+    p.add_argument("--crack", type=float, default=0.05, help="the broken fraction of t_crack (default 0.05)")
+    p.add_argument("--json", help="write the table and the anchored load here")
+    p.add_argument("--png", help="write the figure here")
+    a = p.parse_args(argv)
+    for path, opt in ((a.json, "--json"), (a.png, "--png")):
+        if path:
+            asphalt_io.output_path(path, opt)
+    loads, left = [], []
+    for f in glob.glob(os.path.join(a.dir, "unconfined_203_s1_L*.rut.dat")):
+        L = float(re.search(r"_L([0-9.]+)\.rut\.dat$", f).group(1))
+        done = all(finished(os.path.join(a.dir, f"{scene}_203_s1_L{L:g}.log"))
+                   for scene in ("unconfined", "confined")
+                   if os.path.exists(os.path.join(a.dir, f"{scene}_203_s1_L{L:g}.log")))
+        (loads if done else left).append(L)
+    loads.sort()
+    if left:
+        print(f"load_anchor: left out (a run not finished: running, or stopped): "
+              f"{', '.join(f'{L:g}' for L in sorted(left))} N/m")
+    if len(loads) < 2:
+        raise asphalt_io.InputError(f"{a.dir}: fewer than two unconfined_203_s1_L<load>.rut.dat (a sweep needs "
+                                    f"two loads or more: tools/reproduce_study.sh --anchor)")
+    rows = [measure(a.dir, L, a.div, a.crack) for L in loads]
+    fmt = lambda v: "–" if v is None else f"{v:.0f}"
+    print("| load (N/m) | t_div (s) | t_flow (s) | t_crack (s) | time to 20 mm (s) | rut at the end (mm) | "
+          "broken / made |")
+    print("|---|---|---|---|---|---|---|")
+    for r in rows:
+        div = fmt(r["t_div"]) if r["t_div"] is not None or r["t_div_within"] is None else f"> {r['t_div_within']:.0f}"
+        print(f"| {r['load']:g} | {div} | {fmt(r['t_flow'])} | {fmt(r['t_crack'])} | {fmt(r['t_20mm'])} | "
+              f"{r['rut_end_mm']:.2f} at {r['t_end']:.0f} s | {r['broken_end']} / {r['bonds_made']} |")
+    anchored = {k: load_for(rows, k) for k in TARGETS}
+    found = sorted(v for v in anchored.values() if v is not None)
+    chosen = float(np.median(found)) if found else None
+    for k, v in anchored.items():
+        print(f"load_anchor: {k} = {TARGETS[k]:g} s at {'no swept bracket' if v is None else f'{v:.0f} N/m'}")
+    if chosen is None:
+        print("load_anchor: no proxy is bracketed by the swept loads: sweep a wider range")
+    else:
+        print(f"load_anchor: the median, {chosen:.0f} N/m (the proxies span {found[0]:.0f}-{found[-1]:.0f} N/m)")
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({"rows": rows, "targets": TARGETS, "div": a.div, "crack": a.crack,
+                       "anchored": anchored, "median": chosen}, f, indent=1)
+    if a.png:
+        plot(rows, a.png)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(asphalt_io.main(main))
