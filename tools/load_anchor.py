@@ -40,12 +40,19 @@ TARGETS = {"t_div": 50.0, "t_flow": 200.0, "t_crack": 480.0}
 SKIP = 1.0    # s: the take-up of the load, before the curves mean anything
 
 
+def skip(t):
+    """The take-up to leave out: SKIP, or a tenth of a short run."""
+    return min(SKIP, 0.1 * float(t[-1])) if len(t) else SKIP
+
+
 def divergence_time(unc, conf, div):
     """The last time within the confined run at which unc <= (1 + div) conf; None if the
     unconfined rut depth never leaves the band there (then t_div > the confined run)."""
     t = conf["t"]
-    keep = t > SKIP
+    keep = t > skip(t)
     t, c = t[keep], conf["rut_contact"][keep]
+    if len(t) == 0:
+        return None, None
     u = np.interp(t, unc["t"], unc["rut_contact"])
     inside = u <= (1.0 + div) * c
     if inside.all() or t[-1] > unc["t"][-1]:
@@ -66,9 +73,9 @@ def finished(log):
         return "wheel-tracking run done" in f.read()
 
 
-def measure(d, load, div, crack):
-    unc = asphalt_io.read_table(os.path.join(d, f"unconfined_203_s1_L{load:g}.rut.dat"))
-    keep = unc["t"] > SKIP
+def measure(d, name, load, div, crack):
+    unc = asphalt_io.read_table(os.path.join(d, f"unconfined_{name}_L{load:g}.rut.dat"))
+    keep = unc["t"] > skip(unc["t"])
     t, rut = unc["t"][keep], 1e3 * unc["rut_contact"][keep]
     if len(t) < 20:
         raise asphalt_io.InputError(f"{d}: the unconfined run at {load:g} N/m has {len(t)} rows after the take-up")
@@ -79,7 +86,7 @@ def measure(d, load, div, crack):
     row["broken_end"] = int(unc["broken"][-1])
     hit20 = np.nonzero(unc["rut_contact"] >= 0.02)[0]
     row["t_20mm"] = float(unc["t"][hit20[0]]) if len(hit20) else None
-    cpath = os.path.join(d, f"confined_203_s1_L{load:g}.rut.dat")
+    cpath = os.path.join(d, f"confined_{name}_L{load:g}.rut.dat")
     if os.path.exists(cpath):
         row["t_div"], row["t_div_within"] = divergence_time(unc, asphalt_io.read_table(cpath), div)
     else:
@@ -126,6 +133,8 @@ def main(argv=None):
     p.add_argument("dir")
     p.add_argument("--div", type=float, default=0.1, help="the band of t_div (default 0.1: 10 %%)")
     p.add_argument("--crack", type=float, default=0.05, help="the broken fraction of t_crack (default 0.05)")
+    p.add_argument("--name", default="203_s1", help="the runs' sample name (default 203_s1: "
+                                                    "unconfined_203_s1_L<load>.rut.dat)")
     p.add_argument("--json", help="write the table and the anchored load here")
     p.add_argument("--png", help="write the figure here")
     a = p.parse_args(argv)
@@ -133,20 +142,20 @@ def main(argv=None):
         if path:
             asphalt_io.output_path(path, opt)
     loads, left = [], []
-    for f in glob.glob(os.path.join(a.dir, "unconfined_203_s1_L*.rut.dat")):
+    for f in glob.glob(os.path.join(a.dir, f"unconfined_{a.name}_L*.rut.dat")):
         L = float(re.search(r"_L([0-9.]+)\.rut\.dat$", f).group(1))
-        done = all(finished(os.path.join(a.dir, f"{scene}_203_s1_L{L:g}.log"))
+        done = all(finished(os.path.join(a.dir, f"{scene}_{a.name}_L{L:g}.log"))
                    for scene in ("unconfined", "confined")
-                   if os.path.exists(os.path.join(a.dir, f"{scene}_203_s1_L{L:g}.log")))
+                   if os.path.exists(os.path.join(a.dir, f"{scene}_{a.name}_L{L:g}.log")))
         (loads if done else left).append(L)
     loads.sort()
     if left:
         print(f"load_anchor: left out (a run not finished: running, or stopped): "
               f"{', '.join(f'{L:g}' for L in sorted(left))} N/m")
     if len(loads) < 2:
-        raise asphalt_io.InputError(f"{a.dir}: fewer than two unconfined_203_s1_L<load>.rut.dat (a sweep needs "
+        raise asphalt_io.InputError(f"{a.dir}: fewer than two unconfined_{a.name}_L<load>.rut.dat (a sweep needs "
                                     f"two loads or more: tools/reproduce_study.sh --anchor)")
-    rows = [measure(a.dir, L, a.div, a.crack) for L in loads]
+    rows = [measure(a.dir, a.name, L, a.div, a.crack) for L in loads]
     fmt = lambda v: "–" if v is None else f"{v:.0f}"
     print("| load (N/m) | t_div (s) | t_flow (s) | t_crack (s) | time to 20 mm (s) | rut at the end (mm) | "
           "broken / made |")

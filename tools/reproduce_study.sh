@@ -5,9 +5,16 @@
 #                            [--time 600] [--cyclic-passes 40] [--cyclic-mscale 100]
 #                            [--cyclic-scenes "unconfined confined"] [--cyclic-every 100] [--only PATTERN]
 #                            [--post-only] [--quick] [--lmp PATH (no set-up: that lmp)]
-# Static runs (DIR): confined and unconfined x 203.3 mm and 254 mm x random samples 1 and
-# 2, --time s of loading (the equivalent static loading time of seed Fig. 7). The
-# unconfined runs stop at a rut depth of 20 mm (-var stop_rut 0.02, checked at every output).
+#                            [--load 700] [--seeds-203 "1 2 3 4 5"] [--seeds-254 "1 2 3"]
+#                            [--anchor [--anchor-loads "400 500 600 700 850 1000"]]
+# Static runs (DIR): confined and unconfined x 203.3 mm (random structures --seeds-203) and
+# 254 mm (--seeds-254), --time s of loading (the equivalent static loading time of seed
+# Fig. 7) under --load N/m. The unconfined runs stop at a rut depth of 20 mm (-var
+# stop_rut 0.02, checked at every output). A folder keeps the runs of one load, density
+# scaling and time (DIR/settings.txt): another is refused.
+# --anchor: instead, the load sweep of issue 20 (DIR/anchor): the 203.3 mm sample 1,
+# unconfined to --time s (or 20 mm) and confined to 100 s at each of --anchor-loads, then
+# tools/load_anchor.py (the load meeting the seed's three times; docs/results.md).
 # Cyclic runs (DIR/cyclic; beyond the seed): haversine passes, 0.0837 s every 60/53 s, on
 # the 203.3 mm sample 1, for --cyclic-passes passes, each with a static twin over the same
 # equivalent loading time at the same density scaling and gravity. Cyclic loading needs a density
@@ -27,6 +34,7 @@ ROOT=$(pwd)
 PY=/usr/bin/python3
 OUT=study MSCALE=1e4 JOBS=2 LOADING=static TIME=600 QUICK=0 EVERY=2000 FRAMES=12
 CPASSES=40 CMSCALE=100 CEVERY=100 CSCENES="unconfined confined" ONLY="*" POST=0 LMP=""
+LOAD=700 SEEDS203="1 2 3 4 5" SEEDS254="1 2 3" ANCHOR=0 ALOADS="400 500 600 700 850 1000"
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) OUT=$2; shift 2 ;;
@@ -42,6 +50,11 @@ while [ $# -gt 0 ]; do
     --post-only) POST=1; shift ;;
     --quick) QUICK=1; shift ;;
     --lmp) LMP=$2; shift 2 ;;
+    --load) LOAD=$2; shift 2 ;;
+    --seeds-203) SEEDS203=$2; shift 2 ;;
+    --seeds-254) SEEDS254=$2; shift 2 ;;
+    --anchor) ANCHOR=1; shift ;;
+    --anchor-loads) ALOADS=$2; shift 2 ;;
     *) echo "reproduce_study.sh: unknown option $1 (see the header of $0)" >&2; exit 2 ;;
   esac
 done
@@ -55,7 +68,25 @@ OUT=$(cd "$OUT" && pwd)
 
 if [ $QUICK = 1 ]; then SAMPLES="60x25:0.06:0.025:1"; CSAMPLES=$SAMPLES; TIME=2; CPASSES=2; EVERY=200
   FRAMES=2; CMSCALE=1000; CEVERY=20; else
-  SAMPLES="254:0.254:0.05:1 254:0.254:0.05:2 203:0.2033:0.05:1 203:0.2033:0.05:2"; CSAMPLES="203:0.2033:0.05:1"; fi
+  SAMPLES=""
+  for seed in $SEEDS254; do SAMPLES="$SAMPLES 254:0.254:0.05:$seed"; done
+  for seed in $SEEDS203; do SAMPLES="$SAMPLES 203:0.2033:0.05:$seed"; done
+  CSAMPLES="203:0.2033:0.05:1"; fi
+if [ $ANCHOR = 1 ]; then    # the sweep's one sample: 203.3 mm, seed 1 (--quick: the small one)
+  if [ $QUICK = 1 ]; then ALOADS="700 1400"; else SAMPLES="203:0.2033:0.05:1"; fi
+  LOADING=static
+fi
+# one folder, one set of numerics and load: a finished run is kept, so a folder of other
+# settings would mix runs
+settings="load=$LOAD mscale=$MSCALE time=$TIME"
+[ $ANCHOR = 1 ] && settings="anchor mscale=$MSCALE time=$TIME"
+sfile=$OUT/settings.txt
+[ $ANCHOR = 1 ] && { mkdir -p "$OUT/anchor"; sfile=$OUT/anchor/settings.txt; }
+if [ -f "$sfile" ] && [ "$(cat "$sfile")" != "$settings" ] && [ $POST = 0 ]; then
+  echo "reproduce_study.sh: $OUT holds runs made with $(cat "$sfile"), not $settings: use another --out" >&2
+  exit 2
+fi
+echo "$settings" > "$sfile"
 CTIME=$($PY -c "print(repr($CPASSES * 60 / 53))")        # test time of the cyclic runs (s)
 # their static twins: the same equivalent static loading time, plus a pass (the loading
 # clock starts at the first contact), with the cyclic runs' gravity
@@ -74,20 +105,28 @@ if [ $POST = 0 ]; then
   # the runs, JOBS at a time; each records its wall time in PREFIX.wall
   jobs_file=$OUT/jobs.txt
   : > "$jobs_file"
-  add_run() {    # folder scene sample-name seed loading time mscale extra...
+  add_run() {    # folder scene sample-name seed loading time mscale extra... (SUFFIX: the name's end)
     local dir=$1 scene=$2 name=$3 seed=$4 loading=$5 t=$6 ms=$7; shift 7
-    local run=${scene}_${name}_s${seed}_${loading}
+    local run=${scene}_${name}_s${seed}_${SUFFIX:-$loading}
     local p=$dir/$run
     # shellcheck disable=SC2053
     [[ $run == $ONLY ]] || return 0
     grep -qs "wheel-tracking run done" "$p.log" && return 0
     echo "cd $ROOT/examples/$scene && s0=\$(date +%s) && $LMP -in in.$scene" \
-         "-var sample $OUT/sample_${name}_s${seed}.data -var time $t -var mscale $ms" \
+         "-var sample $OUT/sample_${name}_s${seed}.data -var time $t -var mscale $ms -var load $LOAD" \
          "-var loading $loading $* -var prefix $p" \
          "-log $p.log -screen none -nocite > $p.out 2>&1; rc=\$?;" \
          "echo \$(( \$(date +%s) - s0 )) > $p.wall; exit \$rc" >> "$jobs_file"
   }
-  if [ "$LOADING" != cyclic ]; then
+  if [ $ANCHOR = 1 ]; then
+    IFS=: read -r name w h seed <<< "${SAMPLES# }"
+    ctime=100; [ $QUICK = 1 ] && ctime=1
+    for L in $ALOADS; do
+      LOAD=$L SUFFIX=L$L add_run "$OUT/anchor" unconfined "$name" "$seed" static "$TIME" "$MSCALE" \
+        -var every $EVERY -var stop_rut 0.02
+      LOAD=$L SUFFIX=L$L add_run "$OUT/anchor" confined "$name" "$seed" static "$ctime" "$MSCALE" -var every $EVERY
+    done
+  elif [ "$LOADING" != cyclic ]; then
     for scene in confined unconfined; do
       for s in $SAMPLES; do
         IFS=: read -r name w h seed <<< "$s"
@@ -96,7 +135,7 @@ if [ $POST = 0 ]; then
       done
     done
   fi
-  if [ "$LOADING" != static ]; then
+  if [ "$LOADING" != static ] && [ $ANCHOR = 0 ]; then
     # rows every --cyclic-every steps: about 50 a pass at mscale 100 (the pass's peak and
     # its start are read from the rows)
     for scene in $CSCENES; do
@@ -115,6 +154,12 @@ if [ $POST = 0 ]; then
   echo "reproduce_study: $(wc -l < "$jobs_file") runs in $(( $(date +%s) - start )) s"
 fi
 
+if [ $ANCHOR = 1 ]; then
+  IFS=: read -r name w h seed <<< "${SAMPLES# }"
+  $PY tools/load_anchor.py "$OUT/anchor" --name "${name}_s${seed}" --json "$OUT/anchor/anchor.json" \
+    --png "$OUT/anchor/anchor.png" | tee "$OUT/anchor/anchor.md"
+  exit 0
+fi
 # figures and flow numbers of each run; the study's tables and comparison figures
 for f in "$OUT"/*.rut.dat "$OUT"/cyclic/*.rut.dat; do
   [ -e "$f" ] || continue

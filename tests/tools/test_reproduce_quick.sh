@@ -26,6 +26,13 @@ check "the study's tables" "[ -s '$OUT/study.json' ] && [ -s '$OUT/runs.md' ] &&
 check "the cyclic comparison table" "grep -q 'Cyclic against static loading' '$OUT/cyclic/runs.md'"
 "$ROOT/tools/reproduce_study.sh" --quick --loading both --lmp "$LMP" --out "$OUT" > "$OUT/second.txt" 2>&1
 check "a rerun keeps the finished runs" "grep -q 'reproduce_study: 0 runs' '$OUT/second.txt'"
+"$ROOT/tools/reproduce_study.sh" --quick --lmp "$LMP" --out "$OUT" --load 900 > "$OUT/other.txt" 2>&1
+check "a folder of another load is refused" "[ $? = 2 ] && grep -q 'holds runs made with load=700' '$OUT/other.txt'"
+# the load sweep of issue 20 (--anchor): two loads, unconfined and confined each, then tools/load_anchor.py
+"$ROOT/tools/reproduce_study.sh" --quick --anchor --lmp "$LMP" --out "$OUT" > "$OUT/anchor.txt" 2>&1
+check "the sweep runs (see $OUT/anchor.txt)" "[ $? = 0 ] && grep -q 'reproduce_study: 4 runs' '$OUT/anchor.txt'"
+check "each load's runs carry it" "grep -q 'load 1400' '$OUT/anchor/unconfined_60x25_s1_L1400.log' && grep -q 'load 700' '$OUT/anchor/confined_60x25_s1_L700.log'"
+check "the anchor's table and figure" "[ -s '$OUT/anchor/anchor.json' ] && [ -s '$OUT/anchor/anchor.png' ] && grep -q '| 1400 |' '$OUT/anchor/anchor.md'"
 echo "tools.reproduce_quick: $pass passed, $fail failed"
 [ $fail = 0 ] && rm -rf "$OUT"
 [ $fail = 0 ]
