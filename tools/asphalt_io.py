@@ -25,6 +25,12 @@
   save_figure(fig, path, dpi=110)          lay out, write and close a figure
   scaled_params(factors, path=AC10)        a parameter file (potentials/) with values multiplied
                                            (the stability suite, tools/calibrate.py)
+  standard_results(cycles, rut, height)    EN 12697-22's WTS and PRD of a rut-depth record
+                                           (tools/plot_rutting_3d.py, tools/study_tables.py)
+  frame_time(step, dump_time, rut_path)    a dump frame's time in seconds for a title: the
+                                           loading time from PREFIX.rut.dat, else the dump's
+                                           own (simulated) time
+  PARAM_GROUPS, group_factors(point)       the named groups of keys one factor scales
 
 A table's column names are those of its header: the last comment line ('# name name
 ...') before the first row, or, in a file without comment lines there, a first line of
@@ -387,6 +393,36 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 AC10 = os.path.join(ROOT, "potentials", "AC10.vepd")
 
 
+# Groups of parameter-file keys that one factor scales (tools/calibrate.py,
+# tools/sensitivity.py; the seed's Tables 1-2), and the blocks a BLOCK:KEY may name
+PARAM_GROUPS = {
+    "maxwell": ("vepd:E_km",),                        # the Maxwell moduli
+    "viscosity": ("vepd:E_cm",),                      # the Maxwell dashpots
+    "strength": ("vepd:C0", "vepd:sigma0t"),          # cohesion and tensile strength
+    "softening": ("vepd:uc_n", "vepd:uc_s"),          # the softening parameters u_c
+    "threshold": ("vepd:sigma_max_n", "vepd:sigma_max_s"),    # the VE-damage thresholds
+    "E0": ("vepd:E0",),                               # E_f^0
+    "T": ("vepd:T",),                                 # VE damage
+    "B": ("vepd:B",),
+    "friction": ("wall:mu",),                         # the plate's, walls' and wheel's friction
+}
+PARAM_BLOCKS = ("linear", "vepd", "wall")
+
+
+def group_factors(point):
+    """{BLOCK:KEY: factor} of a point {group or BLOCK:KEY: factor} ('load' is not a key)."""
+    factors = {}
+    for name, v in point.items():
+        if name == "load":
+            continue
+        if name not in PARAM_GROUPS and (":" not in name or name.split(":", 1)[0] not in PARAM_BLOCKS):
+            raise InputError(f"{name}: not a parameter (load, {', '.join(PARAM_GROUPS)}, or BLOCK:KEY with BLOCK "
+                             f"one of {', '.join(PARAM_BLOCKS)})")
+        for key in PARAM_GROUPS.get(name, (name,)):
+            factors[key] = factors.get(key, 1.0) * v
+    return factors
+
+
 def scaled_params(factors, path=AC10):
     """The text of a parameter file (potentials/README.md) with keys multiplied: factors =
     {key: factor} (every value of the key in every block) or {"block:key": factor} (only
@@ -417,6 +453,46 @@ def scaled_params(factors, path=AC10):
         raise InputError(f"{path}: no {', '.join(missing)} to scale (keys are KEY or BLOCK:KEY, "
                          f"BLOCK one of linear, vepd, wall)")
     return "".join(out)
+
+
+def standard_results(cycles, rut, height):
+    """The wheel-tracking device's standard results (EN 12697-22) of a rut-depth record
+    (rut in m against cycles; here the equivalent cycles, passes / 2): (WTS, PRD).
+      WTS  wheel-tracking slope, mm per 1000 cycles: the least-squares slope of the rut
+           depth over the second half of the record's cycles;
+      PRD  proportional rut depth, %: the last rut depth over the sample's height (m).
+    NaN where the record is too short (fewer than two rows in its second half) or the
+    height is not positive.  The standard reads WTS over 5000 to 10000 cycles; the 2D
+    study's 600 s of equivalent static loading are about 3600 equivalent cycles (600 s /
+    0.0837 s a pass / 2), the 3D demo's records far fewer, so both are the standard's
+    formulas on a shorter test."""
+    import numpy as np
+    cycles, rut = np.asarray(cycles, float), np.asarray(rut, float)
+    wts = float("nan")
+    if len(cycles):
+        keep = cycles >= 0.5 * cycles[-1]
+        if np.count_nonzero(keep) >= 2 and np.ptp(cycles[keep]) > 0:
+            wts = 1e3 * 1e3 * float(np.polyfit(cycles[keep], rut[keep], 1)[0])
+    prd = 100.0 * float(rut[-1]) / height if height > 0 and len(rut) else float("nan")
+    return wts, prd
+
+
+def frame_time(step, dump_time=None, rut_path=None):
+    """A dump frame's time for a title: (seconds, "s of loading") from the run's
+    PREFIX.rut.dat (its t column, the loading time since the first contact, interpolated
+    at the frame's step) when the table is there with rows; else (dump_time, "s simulated")
+    from the dump's ITEM: TIME; else None."""
+    if rut_path and os.path.isfile(rut_path):
+        try:
+            d = read_table(rut_path, need=("step", "t"))
+        except InputError:
+            d = None
+        if d is not None and len(d["t"]):
+            import numpy as np
+            return float(np.interp(step, d["step"], d["t"])), "s of loading"
+    if dump_time is not None:
+        return float(dump_time), "s simulated"
+    return None
 
 
 def pyplot():

@@ -59,18 +59,7 @@ import numpy as np
 import asphalt_io
 
 ROOT = asphalt_io.ROOT
-GROUPS = {
-    "maxwell": ("vepd:E_km",),
-    "viscosity": ("vepd:E_cm",),
-    "strength": ("vepd:C0", "vepd:sigma0t"),
-    "softening": ("vepd:uc_n", "vepd:uc_s"),
-    "threshold": ("vepd:sigma_max_n", "vepd:sigma_max_s"),
-    "E0": ("vepd:E0",),
-    "T": ("vepd:T",),
-    "B": ("vepd:B",),
-    "friction": ("wall:mu",),
-}
-BLOCKS = ("linear", "vepd", "wall")
+GROUPS, BLOCKS = asphalt_io.PARAM_GROUPS, asphalt_io.PARAM_BLOCKS
 DEFAULT_LOAD = 700.0
 
 
@@ -110,12 +99,7 @@ class Problem:
 
     def deck_inputs(self, point, folder):
         """The deck's -var words and a parameter file for the point {name: value}."""
-        factors = {}
-        for name, v in point.items():
-            if name == "load":
-                continue
-            for key in GROUPS.get(name, (name,)):
-                factors[key] = factors.get(key, 1.0) * v
+        factors = asphalt_io.group_factors(point)
         pfile = os.path.join(folder, "params.vepd")
         with open(pfile, "w") as f:
             f.write(asphalt_io.scaled_params(factors, self.args.params))

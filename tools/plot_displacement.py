@@ -60,7 +60,8 @@ def main(argv=None):
         asphalt_io.output_path(a.png, "--png")
     if not os.path.exists(a.dump):
         sys.exit(f"plot_displacement.py: {a.dump} not found (run the deck with -var dump N)")
-    fr = [(f.step, f.by_name()) for f in asphalt_io.read_dump(a.dump)]
+    frames = list(asphalt_io.read_dump(a.dump))
+    fr = [(f.step, f.by_name()) for f in frames]
     if len(fr) < 2:
         sys.exit(f"plot_displacement.py: {a.dump} has {len(fr)} frame(s); two are needed")
     try:
@@ -99,7 +100,11 @@ def main(argv=None):
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.set_title(a.title or f"{os.path.basename(a.dump)}: displacement, step {s0} to {s1}", loc="left")
+    # the frames' times in the title: the loading time from PREFIX.rut.dat, else the dump's
+    rut = a.dump[: -len(".atoms.dump")] + ".rut.dat" if a.dump.endswith(".atoms.dump") else None
+    t0, t1 = (asphalt_io.frame_time(f.step, f.time, rut) for f in (frames[a.ref_frame], frames[a.frame]))
+    span = f" ({t0[0]:.4g} to {t1[0]:.4g} {t1[1]})" if t0 and t1 else ""
+    ax.set_title((a.title or f"{os.path.basename(a.dump)}: displacement, step {s0} to {s1}") + span, loc="left")
     png = asphalt_io.save_figure(fig, a.png or (a.dump[:-5] if a.dump.endswith(".dump") else a.dump)
                                  + ".displacement.png", dpi=130)
     print(f"wrote {png}")

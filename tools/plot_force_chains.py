@@ -85,7 +85,10 @@ def main(argv=None):
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.legend(loc="upper right", fontsize=7)
-    ax.set_title((a.title + ": " if a.title else "") + f"contact forces at step {astep} (width ~ |f_n|, "
+    # the frame's time in the title: the loading time from PREFIX.rut.dat, else the dump's
+    tf = asphalt_io.frame_time(astep, af[a.frame].time, a.prefix + ".rut.dat")
+    when = f"{tf[0]:.4g} {tf[1]}" if tf else f"step {astep}"
+    ax.set_title((a.title + ": " if a.title else "") + f"contact forces at {when} (width ~ |f_n|, "
                  f"largest {fmax:.3g} N/m)", fontsize=9)
     png = asphalt_io.save_figure(fig, a.png or a.prefix + ".chains.png", dpi=130)
     print(f"wrote {png}")

@@ -6,7 +6,8 @@ and writes PNGs:
                       wherever it is) and at the middle station (the device's reading)
   PREFIX.wheel3d.png  the wheel's stroke along the travel, and its force and mean
                       pressure on the measured contact patch
-The device's standard results (EN 12697-22), from the middle station's rut depth:
+The device's standard results (EN 12697-22), from the middle station's rut depth
+(asphalt_io.standard_results, shared with tools/study_tables.py):
   WTS  wheel-tracking slope, mm per 1000 cycles: here the least-squares slope over the
        second half of the record's cycles (the standard takes 5000 to 10000 cycles)
   PRD  proportional rut depth: the last rut depth at the middle over the slab's height, %
@@ -15,22 +16,10 @@ The device's standard results (EN 12697-22), from the middle station's rut depth
 import argparse
 import os
 
-import numpy as np
-
 import asphalt_io
 
 NEED = ("t", "passes", "mid_passes", "wheel_z", "rut_contact", "rut_mid", "wheel_force", "patch_area",
         "patch_pressure", "intact", "broken")
-
-
-def standard_results(cycles, rut_mid, height):
-    """(WTS mm per 1000 cycles over the second half of the cycles, PRD %); NaN if too short."""
-    keep = cycles >= 0.5 * cycles[-1]
-    wts = float("nan")
-    if np.count_nonzero(keep) >= 2 and np.ptp(cycles[keep]) > 0:
-        wts = 1e3 * 1e3 * np.polyfit(cycles[keep], rut_mid[keep], 1)[0]
-    prd = 100.0 * rut_mid[-1] / height if height > 0 else float("nan")
-    return wts, prd
 
 
 def main(argv=None):
@@ -70,7 +59,7 @@ def main(argv=None):
     out.append(asphalt_io.save_figure(fig, a.prefix + ".wheel3d.png"))
 
     last = {k: v[-1] for k, v in d.items()}
-    wts, prd = standard_results(0.5 * d["passes"], d["rut_mid"], a.height)
+    wts, prd = asphalt_io.standard_results(0.5 * d["passes"], d["rut_mid"], a.height)
     print(f"\n{title}: {last['t']:.4g} s of loading, {last['passes']:.3g} passes "
           f"({int(last['mid_passes'])} over the middle station)")
     print(f"  rut depth          {1e3 * last['rut_contact']:.4f} mm since first contact, "

@@ -173,8 +173,8 @@ for f in "$OUT"/*.rut.dat "$OUT"/cyclic/*.rut.dat; do
     $PY tools/plot_force_chains.py "$p" --title "$(basename "$p")" >> "$p.summary.txt"
     if [ "$(grep -c 'ITEM: TIMESTEP' "$p.atoms.dump")" -gt 4 ]; then
       $PY tools/plot_displacement.py "$p.atoms.dump" --frame 3 --png "$p.displacement_f3.png" \
-        --title "$(basename "$p"): displacement, frame 3" >> "$p.summary.txt"
-      $PY tools/plot_force_chains.py "$p" --frame 3 --png "$p.chains_f3.png" --title "$(basename "$p"), frame 3" \
+        --title "$(basename "$p"): displacement" >> "$p.summary.txt"
+      $PY tools/plot_force_chains.py "$p" --frame 3 --png "$p.chains_f3.png" --title "$(basename "$p")" \
         >> "$p.summary.txt"
     fi
     $PY tools/plot_contacts.py "$p.bonds.dump" >> "$p.summary.txt"

@@ -1,6 +1,6 @@
 # Tests of the post-processing tools (Debian's python3 with numpy), test_<name>.py each.
 foreach(name asphalt_io flow_number plot_contacts plot_displacement expected_error study_tables plot_force_chains
-             output_paths compare_runs side_lift plot_rutting_3d surface_profile load_anchor)
+             output_paths compare_runs side_lift plot_rutting_3d surface_profile load_anchor sensitivity)
   add_test(NAME tools.${name} COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
   set_tests_properties(tools.${name} PROPERTIES LABELS "tools")
 endforeach()

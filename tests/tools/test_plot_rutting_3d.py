@@ -1,12 +1,19 @@
 """tools/plot_rutting_3d.py on a synthetic PREFIX.rut3d.dat: a rut depth at the middle
 station growing by 0.2 mm per 1000 cycles gives WTS 0.2, PRD = rut / height, and the
-two figures are written."""
+two figures are written.  The standard results are asphalt_io.standard_results, the one
+copy that tools/study_tables.py uses too: checked here on its own."""
 
 import os
 import subprocess
 import sys
 import tempfile
 
+import math
+
+import numpy as np
+
+import asphalt_io
+import plot_rutting_3d
 from checks import Checks
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -35,4 +42,14 @@ with tempfile.TemporaryDirectory() as d:
         check(f"{name}.png written", os.path.getsize(prefix + f".{name}.png") > 10000)
     r = subprocess.run([sys.executable, TOOL, os.path.join(d, "none")], capture_output=True, text=True)
     check("a missing table: a clear error", r.returncode != 0 and "not found (run the deck first)" in r.stderr)
+# the shared function: WTS over the second half of the cycles only (a different slope in
+# the first half does not count), PRD from the last rut depth; NaN where undefined
+check("plot_rutting_3d.py has no copy of standard_results (asphalt_io's)", not hasattr(plot_rutting_3d, "standard_results"))
+cyc = np.linspace(0.0, 4000.0, 81)
+rut = np.where(cyc < 2000, 1e-6 * cyc, 2e-3 + 0.3e-6 * (cyc - 2000))    # m: 1, then 0.3 mm per 1000 cycles
+wts, prd = asphalt_io.standard_results(cyc, rut, 0.05)
+check(f"standard_results: WTS 0.3 mm per 1000 cycles over the second half ({wts})", abs(wts - 0.3) < 1e-9)
+check(f"standard_results: PRD = 2.6 mm / 50 mm = 5.2 % ({prd})", abs(prd - 5.2) < 1e-9)
+wts, prd = asphalt_io.standard_results(np.array([10.0]), np.array([1e-3]), 0.0)
+check(f"standard_results: one row, no height: NaN, NaN ({wts}, {prd})", math.isnan(wts) and math.isnan(prd))
 check.finish()

@@ -1,0 +1,83 @@
+"""tools/sensitivity.py on a synthetic study folder whose runs have known quantities: the
+paired effects over the structures, their Student-t intervals, a censored run marked as a
+bound, --plan's count of the runs to do, and bad input refused."""
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+from checks import Checks
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOOL = os.path.join(os.path.dirname(os.path.dirname(HERE)), "tools", "sensitivity.py")
+check = Checks("sensitivity")
+study = tempfile.mkdtemp(prefix="asphalt-sens-")
+out = os.path.join(study, "sensitivity")
+os.makedirs(out)
+with open(os.path.join(study, "settings.txt"), "w") as f:
+    f.write("load=700 mscale=1e4 time=600\n")
+for seed in (1, 2, 3):
+    open(os.path.join(study, f"sample_203_s{seed}.data"), "w").close()
+
+
+def run(prefix, t20=None, rut_end=None, done=True):
+    """A finished unconfined run reaching 20 mm at t20 (None: not by 600 s), or a confined
+    one ending at rut_end mm."""
+    t = np.arange(0.0, 600.01, 1.0)
+    if rut_end is not None:
+        rut = rut_end * 1e-3 * t / 600.0
+    else:
+        rut = 0.02 * t / t20 if t20 else 0.015 * t / 600.0
+        if t20:
+            t, rut = t[t <= t20], rut[t <= t20]
+    np.savetxt(prefix + ".rut.dat", np.column_stack([t, rut]), header="t rut_contact", comments="# ")
+    with open(prefix + ".log", "w") as f:
+        f.write("wheel-tracking run done\n" if done else "")
+    with open(prefix + ".wall", "w") as f:
+        f.write("600\n")
+
+
+base_t = {1: 200.0, 2: 220.0, 3: 180.0}
+base_r = {1: 5.0, 2: 5.5, 3: 6.0}
+for seed in (1, 2, 3):
+    run(os.path.join(study, f"unconfined_203_s{seed}_static"), t20=base_t[seed])
+    run(os.path.join(study, f"confined_203_s{seed}_static"), rut_end=base_r[seed])
+    # strength 0.8: 10, 20, 30 s earlier; 1.2: 20 mm not reached on seed 3 (censored)
+    run(os.path.join(out, f"unconfined_203_s{seed}_strength_0.8"), t20=base_t[seed] - 10.0 * seed)
+    run(os.path.join(out, f"unconfined_203_s{seed}_strength_1.2"), t20=None if seed == 3 else base_t[seed] + 50)
+    run(os.path.join(out, f"confined_203_s{seed}_strength_0.8"), rut_end=base_r[seed] * 1.1)
+    run(os.path.join(out, f"confined_203_s{seed}_strength_1.2"), rut_end=base_r[seed] * 0.9)
+
+args = ["--study", study, "--params", "strength", "--seeds", "1 2 3"]
+r = subprocess.run([sys.executable, TOOL, *args, "--params", "strength,load", "--plan"], capture_output=True,
+                   text=True)
+check(f"--plan counts the runs to do: the load's 12 ({r.stdout.strip()[:160]})",
+      r.returncode == 0 and "24 runs" in r.stdout and "12 to do" in r.stdout and "CPU hours" in r.stdout)
+r = subprocess.run([sys.executable, TOOL, *args, "--post-only"], capture_output=True, text=True)
+print(r.stdout + r.stderr)
+check("the tool runs on finished runs", r.returncode == 0)
+res = json.load(open(os.path.join(out, "sensitivity.json")))
+row = {(x["scene"], x["level"]): x for x in res["rows"]}
+u = row[("unconfined", 0.8)]
+mean_base = 200.0
+check(f"paired effect: mean -20 s = {100 * -20 / mean_base:.1f} % of the base mean ({u['rel']:.3f})",
+      abs(u["rel"] + 10.0) < 1e-9)
+# differences -10, -20, -30: sd 10, t(0.975, 2) = 4.303
+want = 4.3027 * 10.0 / np.sqrt(3) / mean_base * 100
+check(f"its 95 % interval, Student t with 2 dof: ±{want:.2f} % ({u['rel_half']:.3f})", abs(u["rel_half"] - want) < 0.01)
+check("a run that does not reach 20 mm makes the effect a bound", row[("unconfined", 1.2)]["censored"] and
+      not u["censored"])
+c = row[("confined", 1.2)]
+check(f"confined: rut at the end x 0.9 on every structure is -10 % ({c['rel']:.3f})", abs(c["rel"] + 10.0) < 1e-9)
+check("the table and the tornado plot are written",
+      os.path.getsize(os.path.join(out, "sensitivity.md")) > 0 and os.path.getsize(os.path.join(out, "tornado.png")) > 0)
+check("the scaled parameter files are kept",
+      "x 0.8" in open(os.path.join(out, "params", "strength_0.8.vepd")).read())
+r = subprocess.run([sys.executable, TOOL, *args, "--params", "stiffness", "--plan"], capture_output=True, text=True)
+check(f"an unknown parameter is refused ({r.stderr.strip()[:120]})",
+      r.returncode == 1 and "stiffness: not a parameter" in r.stderr and "Traceback" not in r.stderr)
+sys.exit(check.finish())

@@ -1,0 +1,236 @@
+#!/usr/bin/env python3
+"""One-at-a-time sensitivity of the study's two headline numbers (issue 20, item 5): the
+unconfined time to 20 mm and the confined rut depth at the end (600 s), to factors on
+groups of contact parameters and on the load, on the same random structures at every
+level, so that each effect comes with an interval over the structures.
+
+  sensitivity.py --study DIR [--seeds "1 2 3"] [--params strength,softening,E0,maxwell,T,B,friction,load]
+                 [--levels 0.8,1.2] [--scenes unconfined,confined] [--jobs 2] [--plan] [--post-only]
+                 [--lmp PATH] [--out DIR/sensitivity]
+
+DIR is a study folder of tools/reproduce_study.sh (its samples, its settings.txt: the
+load, density scaling and time; its runs of the structures, SCENE_203_sSEED_static, are
+the base level).  Each other level is one run per scene and structure,
+DIR/sensitivity/SCENE_203_sSEED_PARAM_LEVEL, with the parameter file scaled
+(asphalt_io.PARAM_GROUPS: strength = C0 and sigma0t, softening = u_c, E0 = E_f^0,
+maxwell = E_km, friction = the plate's, walls' and wheel's mu) or the load times the
+level.  A finished run is kept: the same command goes on after an interruption.
+--plan prints the runs still to do and their CPU time estimated from the base runs' wall
+times.
+
+The effect of a level on a structure is its quantity minus the base's on the same
+structure (paired); the effect's mean over the structures and its 95 % interval (Student
+t, n - 1 degrees of freedom) are reported in % of the base's mean.  An unconfined run
+that does not reach 20 mm by the end of its time is censored: its time to 20 mm is at
+least the run's end, and an effect computed from it is marked '>' (a bound).  Writes
+OUT/sensitivity.json, OUT/sensitivity.md (the table) and OUT/tornado.png."""
+
+import argparse
+import concurrent.futures
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+import asphalt_io
+
+ROOT = asphalt_io.ROOT
+PARAMS = ("strength", "softening", "E0", "maxwell", "T", "B", "friction", "load")
+LABELS = {"strength": "C0, σ0ᵗ", "softening": "u_c", "E0": "E_f⁰", "maxwell": "E_km", "T": "T", "B": "B",
+          "friction": "plate/wall μ", "load": "load"}
+
+
+def settings_of(study):
+    path = os.path.join(study, "settings.txt")
+    if not os.path.exists(path):
+        raise asphalt_io.InputError(f"{path}: no settings (a folder of tools/reproduce_study.sh has one)")
+    with open(path) as f:
+        words = dict(w.split("=", 1) for w in f.read().split() if "=" in w)
+    for k in ("load", "mscale", "time"):
+        if k not in words:
+            raise asphalt_io.InputError(f"{path}: no {k}= (made by tools/reproduce_study.sh --anchor? use the study's)")
+    return {k: float(words[k]) for k in ("load", "mscale", "time")}
+
+
+def finished(prefix):
+    try:
+        with open(prefix + ".log", errors="replace") as f:
+            return "wheel-tracking run done" in f.read()
+    except OSError:
+        return False
+
+
+def quantity(prefix, scene, time):
+    """(value, censored): the unconfined time to 20 mm (s), the confined rut depth at the
+    end (mm); None if the run is not finished."""
+    if not finished(prefix):
+        return None, False
+    d = asphalt_io.read_table(prefix + ".rut.dat", need=("t", "rut_contact"))
+    if scene == "confined":
+        return 1e3 * float(d["rut_contact"][-1]), False
+    hit = np.nonzero(d["rut_contact"] >= 0.02)[0]
+    if len(hit):
+        return float(d["t"][hit[0]]), False
+    return float(d["t"][-1]), True
+
+
+def t95(n):
+    from scipy.stats import t
+    return float(t.ppf(0.975, n - 1))
+
+
+def command(a, st, scene, seed, param, level, prefix, pfile):
+    load = st["load"] * (level if param == "load" else 1.0)
+    cmd = [*a.lmp.split(), "-in", f"in.{scene}", "-var", "sample",
+           os.path.join(a.study, f"sample_203_s{seed}.data"), "-var", "time", repr(st["time"]),
+           "-var", "mscale", repr(st["mscale"]), "-var", "load", repr(load), "-var", "every", "2000",
+           "-var", "prefix", prefix, "-log", prefix + ".log", "-screen", "none", "-nocite"]
+    if pfile:
+        cmd += ["-var", "params", pfile]
+    if scene == "unconfined":
+        cmd += ["-var", "stop_rut", "0.02"]
+    return cmd
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--study", required=True)
+    p.add_argument("--seeds", default="1 2 3")
+    p.add_argument("--params", default=",".join(PARAMS))
+    p.add_argument("--levels", default="0.8,1.2")
+    p.add_argument("--scenes", default="unconfined,confined")
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--plan", action="store_true", help="print the runs to do and their estimated CPU time")
+    p.add_argument("--post-only", action="store_true", help="tables and figure from the runs there are")
+    p.add_argument("--lmp", default=os.path.join(ROOT, "build", "lmp"))
+    p.add_argument("--out", default=None, help="default: STUDY/sensitivity")
+    a = p.parse_args(argv)
+    a.study = os.path.abspath(a.study)
+    st = settings_of(a.study)
+    seeds = [int(s) for s in a.seeds.split()]
+    params = [x for x in a.params.split(",") if x]
+    for x in params:
+        if x != "load":
+            asphalt_io.group_factors({x: 1.0})     # an unknown name is refused here
+    levels = [float(x) for x in a.levels.split(",")]
+    scenes = [x for x in a.scenes.split(",") if x]
+    for s in scenes:
+        if s not in ("unconfined", "confined"):
+            raise asphalt_io.InputError(f"--scenes {s}: unconfined or confined")
+    out = os.path.abspath(a.out or os.path.join(a.study, "sensitivity"))
+    os.makedirs(os.path.join(out, "params"), exist_ok=True)
+    for seed in seeds:
+        if not os.path.exists(os.path.join(a.study, f"sample_203_s{seed}.data")):
+            raise asphalt_io.InputError(f"{a.study}: no sample_203_s{seed}.data (run tools/reproduce_study.sh "
+                                        f"--seeds-203 with seed {seed} first)")
+
+    base = {(s, seed): os.path.join(a.study, f"{s}_203_s{seed}_static") for s in scenes for seed in seeds}
+    todo, cost = [], {}
+    for (s, seed), prefix in base.items():
+        if os.path.exists(prefix + ".wall") and finished(prefix):
+            with open(prefix + ".wall") as f:
+                cost.setdefault(s, []).append(float(f.read().split()[0]))
+    runs = {}
+    for x in params:
+        for lv in levels:
+            pfile = None
+            if x != "load":
+                pfile = os.path.join(out, "params", f"{x}_{lv:g}.vepd")
+                with open(pfile, "w") as f:
+                    f.write(asphalt_io.scaled_params(asphalt_io.group_factors({x: lv})))
+            for s in scenes:
+                for seed in seeds:
+                    prefix = os.path.join(out, f"{s}_203_s{seed}_{x}_{lv:g}")
+                    runs[(x, lv, s, seed)] = prefix
+                    if not finished(prefix):
+                        todo.append((command(a, st, s, seed, x, lv, prefix, pfile), s, prefix))
+    missing_base = [os.path.basename(v) for v in base.values() if not finished(v)]
+    est = sum(np.mean(cost[s]) if s in cost else float("nan") for _, s, _ in todo)
+    print(f"sensitivity: {len(runs)} runs ({len(params)} parameters x {len(levels)} levels x {len(scenes)} scenes "
+          f"x {len(seeds)} structures), {len(todo)} to do, about {est / 3600:.1f} CPU hours from the base runs' "
+          f"wall times" + (f"; base runs not finished: {', '.join(missing_base)}" if missing_base else ""))
+    if a.plan:
+        return 0
+    if todo and not a.post_only:
+        def one(job):
+            cmd, scene, prefix = job
+            r = subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", scene), capture_output=True, text=True)
+            if r.returncode != 0:
+                print(f"sensitivity: {os.path.basename(prefix)} failed (exit {r.returncode}; {prefix}.log)", flush=True)
+            else:
+                print(f"sensitivity: {os.path.basename(prefix)} done", flush=True)
+        with concurrent.futures.ThreadPoolExecutor(max(1, a.jobs)) as pool:
+            list(pool.map(one, todo))
+
+    # the effects
+    table = []
+    for s in scenes:
+        b = {seed: quantity(base[(s, seed)], s, st["time"]) for seed in seeds}
+        bvals = [v for v, _ in b.values() if v is not None]
+        for x in params:
+            for lv in levels:
+                diffs, bound = [], False
+                for seed in seeds:
+                    q, cens = quantity(runs[(x, lv, s, seed)], s, st["time"])
+                    if q is None or b[seed][0] is None:
+                        continue
+                    bound = bound or cens or b[seed][1]
+                    diffs.append(q - b[seed][0])
+                row = {"scene": s, "param": x, "level": lv, "n": len(diffs), "censored": bound}
+                if diffs and bvals:
+                    m = float(np.mean(diffs))
+                    ref = float(np.mean(bvals))
+                    half = t95(len(diffs)) * float(np.std(diffs, ddof=1)) / math.sqrt(len(diffs)) \
+                        if len(diffs) > 1 else None
+                    row.update(mean=m, half=half, base=ref, rel=100 * m / ref,
+                               rel_half=None if half is None else 100 * half / ref)
+                table.append(row)
+    with open(os.path.join(out, "sensitivity.json"), "w") as f:
+        json.dump({"settings": st, "seeds": seeds, "levels": levels, "rows": table}, f, indent=1)
+    lines = ["| scene (quantity) | parameter | factor | structures | effect (% of the base mean) | 95 % interval |",
+             "|---|---|---|---|---|---|"]
+    what = {"unconfined": "time to 20 mm", "confined": f"rut at {st['time']:g} s"}
+    for r in table:
+        eff = "–" if "rel" not in r else f"{'>' if r['censored'] else ''}{r['rel']:+.1f}"
+        ci = "–" if r.get("rel_half") is None else f"±{r['rel_half']:.1f}"
+        lines.append(f"| {r['scene']} ({what[r['scene']]}) | {LABELS.get(r['param'], r['param'])} | "
+                     f"{r['level']:g} | {r['n']} | {eff} | {ci} |")
+    with open(os.path.join(out, "sensitivity.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    tornado(table, scenes, params, levels, what, os.path.join(out, "tornado.png"))
+    return 0
+
+
+def tornado(table, scenes, params, levels, what, png):
+    plt = asphalt_io.pyplot()
+    fig, axes = plt.subplots(1, len(scenes), figsize=(5.2 * len(scenes), 0.45 * len(params) + 1.6), squeeze=False)
+    for ax, s in zip(axes[0], scenes):
+        rows = [r for r in table if r["scene"] == s and "rel" in r]
+        size = {x: max([abs(r["rel"]) for r in rows if r["param"] == x] or [0.0]) for x in params}
+        order = sorted(params, key=lambda x: size[x])
+        for k, x in enumerate(order):
+            for j, lv in enumerate(levels):
+                r = next((r for r in rows if r["param"] == x and r["level"] == lv), None)
+                if r is None:
+                    continue
+                ax.barh(k, r["rel"], color="C0" if lv < 1 else "C3", alpha=0.7,
+                        label=f"factor {lv:g}" if k == 0 else None, hatch="//" if r["censored"] else None)
+                if r.get("rel_half") is not None:
+                    ax.errorbar(r["rel"], k, xerr=r["rel_half"], color="k", capsize=3, lw=1)
+        ax.set_yticks(range(len(order)))
+        ax.set_yticklabels([LABELS.get(x, x) for x in order])
+        ax.axvline(0, color="k", lw=0.8)
+        ax.set_xlabel(f"effect on the {what[s]} (% of the base mean)")
+        ax.set_title(f"{s}: one at a time, 95 % intervals over the structures", fontsize=9)
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3, axis="x")
+    asphalt_io.save_figure(fig, png)
+
+
+if __name__ == "__main__":
+    sys.exit(asphalt_io.main(main))
