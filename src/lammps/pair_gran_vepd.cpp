@@ -757,6 +757,13 @@ template <int DIM> void PairGranVepd::eval_fast()
     const vepd::BondEntry &b = bondlist.entry(nt);
     if (nt.what == vepd::BondList::BROKE) {
       count_break(b.i, b.j);
+      // (touching from now on, as pair_step counts a bond that breaks there)
+      if (eval_counts) {
+        vepd::ContactGeometry g;
+        const vepd::Contact *c = nullptr;
+        if (geometry<DIM>(b.hist, b.i, b.j, c, g) && c->linear_overlap(b.hist, g) > 0.0)
+          count_touching(b.i, b.j, c->id());
+      }
     } else {
       vepd::ContactGeometry g;
       const vepd::Contact *c = nullptr;

@@ -9,7 +9,7 @@
 namespace rig {
 
 namespace {
-constexpr int RESTART_VERSION = 3;
+constexpr int RESTART_VERSION = 4;  // 4: the outline profile's reference appended (3: read, without it)
 // (then the outline profile's reference, 2 OUTLINE_BINS values, in records of this build
 // on; the records before it are read with the profile unknown)
 constexpr int RESTART_SIZE_2D_V3 = 27;  // 2D
@@ -626,7 +626,7 @@ double WheelTrack::output(int n, const double measured[NMEASURED]) const {
   }
 }
 
-// ---- restart: the layout of version 3 (version, size, ...; the per-atom wall history
+// ---- restart: the layout of version 4 (version, size, ...; the per-atom wall history
 // is not here: the adapter keeps it in a per-atom store LAMMPS restarts itself) ----
 
 std::vector<double> WheelTrack::pack() const {
@@ -648,17 +648,18 @@ std::vector<double> WheelTrack::pack() const {
 
 bool WheelTrack::unpack(const double* list) {
   const int version = (int) list[0];
-  if (version != RESTART_VERSION)
+  if (version != RESTART_VERSION && version != 3)
     throw KeywordError("Fix wheel/track: this restart file was written by " +
                        std::string(version < RESTART_VERSION ? "an earlier" : "a newer") +
-                       " build (rig restart data version " + std::to_string(version) + ", this build reads " +
+                       " build (rig restart data version " + std::to_string(version) + ", this build reads 3 and " +
                        std::to_string(RESTART_VERSION) + ": the wall contacts' history is stored differently); "
                        "continue it with the build that wrote it, or start again from the data file");
   const int size = settings.dim == 3 ? RESTART_SIZE_3D : RESTART_SIZE;
   const int got = (int) list[1];
   const bool before_spin = settings.dim == 3 && got == RESTART_SIZE_3D_V3;
-  const bool before_profile = got == (settings.dim == 3 ? RESTART_SIZE_3D_V4 : RESTART_SIZE_2D_V3) || before_spin;
-  if (got != size && !before_profile)
+  const bool before_profile = version == 3;
+  if (before_profile ? got != (settings.dim == 3 ? RESTART_SIZE_3D_V4 : RESTART_SIZE_2D_V3) && !before_spin
+                     : got != size)
     throw KeywordError("Fix wheel/track: corrupt restart data (" + std::to_string((int) list[1]) + " values, " +
                        std::to_string(size) + " expected for the " + std::to_string(settings.dim) + "D rig)");
   int m = 2;
@@ -705,7 +706,8 @@ bool WheelTrack::unpack(const double* list) {
   }
   for (int k = 0; k < 2 * OUTLINE_BINS; ++k)
     profile_ref[k] = before_profile ? std::numeric_limits<double>::quiet_NaN() : list[m++];
-  profile_restored = !before_profile || !full;  // (before the event: measured at it)
+  // (before the event: measured at it; in 3D there is no profile)
+  profile_restored = !before_profile || !full || settings.dim == 3;
   surfaces_.clear();  // rebuilt from the restored geometry
   if (geometry_set) place_wheel();
   return geometry_set;

@@ -266,7 +266,7 @@ if(ASPHALT_LAMMPS_VERSION STREQUAL "20210929")
     "ERROR: Pair gran/vepd: the restart file was written by another version of asphalt-dem, whose per-contact history has another layout \\(layout 2; this build reads layout 3\\)"
     -var restartfile ${CMAKE_CURRENT_SOURCE_DIR}/decks/layout2_vepd.restart)
   deck_error(wheel.error.old_restart in.wheel_old_restart
-    "ERROR: Fix wheel/track: this restart file was written by an earlier build \\(rig restart data version 2, this build reads 3: the wall contacts' history is stored differently\\); continue it with the build that wrote it, or start again from the data file"
+    "ERROR: Fix wheel/track: this restart file was written by an earlier build \\(rig restart data version 2, this build reads 3 and 4: the wall contacts' history is stored differently\\); continue it with the build that wrote it, or start again from the data file"
     -var restartfile ${CMAKE_CURRENT_SOURCE_DIR}/decks/old_layout_wheel.restart -var potdir ${PROJECT_SOURCE_DIR}/potentials)
 endif()
 # a negative gravity (once "automatic") is refused

@@ -580,7 +580,7 @@ TEST(WheelTrack, ThreeDimensionalRestartRoundTrip) {
   EXPECT_EQ(rec.size(), 61u);  // 41, then the outline profile's reference (2D only; kept alike)
   {
     std::vector<double> v4(rec.begin(), rec.begin() + 41);
-    v4[1] = 41.0;
+    v4[0] = 3.0, v4[1] = 41.0;
     WheelTrack w(st);
     EXPECT_TRUE(w.unpack(v4.data()));  // the free wheel's build, before the profile
     EXPECT_DOUBLE_EQ(w.spin(), a.spin());
@@ -600,7 +600,7 @@ TEST(WheelTrack, ThreeDimensionalRestartRoundTrip) {
   EXPECT_DOUBLE_EQ(f.angle(), a.angle());
   // a record of the builds before the free wheel (39 values): read as the rolling wheel's
   std::vector<double> old(rec.begin(), rec.begin() + 39);
-  old[1] = 39.0;
+  old[0] = 3.0, old[1] = 39.0;
   WheelTrack o(freed);
   EXPECT_TRUE(o.unpack(old.data()));
   EXPECT_DOUBLE_EQ(o.spin(), a.spin());
@@ -767,7 +767,7 @@ TEST(WheelTrack, RestartRecordRoundTrip) {
   EXPECT_TRUE(b.profile_restored);
   // a record of the builds before the outline profile (27 values): read, the profile unknown
   std::vector<double> before(rec.begin(), rec.begin() + 27);
-  before[1] = 27.0;
+  before[0] = 3.0, before[1] = 27.0;
   WheelTrack o;
   EXPECT_TRUE(o.unpack(before.data()));
   EXPECT_FALSE(o.profile_restored);
