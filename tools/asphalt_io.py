@@ -31,6 +31,7 @@
                                            loading time from PREFIX.rut.dat, else the dump's
                                            own (simulated) time
   PARAM_GROUPS, group_factors(point)       the named groups of keys one factor scales
+  run_done(prefix), deck_command(...)      a run finished (its log); a deck's command line
 
 A table's column names are those of its header: the last comment line ('# name name
 ...') before the first row, or, in a file without comment lines there, a first line of
@@ -407,6 +408,26 @@ PARAM_GROUPS = {
     "friction": ("wall:mu",),                         # the plate's, walls' and wheel's friction
 }
 PARAM_BLOCKS = ("linear", "vepd", "wall")
+
+
+def run_done(prefix):
+    """Whether the wheel-tracking run PREFIX finished: its log PREFIX.log has the decks'
+    last line ('wheel-tracking run done: ...'; not a run that is going on, stopped or
+    failed)."""
+    try:
+        with open(prefix + ".log", errors="replace") as f:
+            return "wheel-tracking run done" in f.read()
+    except OSError:
+        return False
+
+
+def deck_command(lmp, scene, sample, prefix, variables):
+    """The command line of one run of examples/SCENE/in.SCENE (run it in that folder): the
+    sample, the prefix and its log, and -var NAME VALUE for each of variables (a dict)."""
+    cmd = [*lmp.split(), "-in", f"in.{scene}", "-var", "sample", os.path.abspath(sample)]
+    for name, value in variables.items():
+        cmd += ["-var", name, value if isinstance(value, str) else repr(value)]
+    return cmd + ["-var", "prefix", prefix, "-log", prefix + ".log", "-screen", "none", "-nocite"]
 
 
 def group_factors(point):

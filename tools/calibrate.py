@@ -60,6 +60,10 @@ import asphalt_io
 
 ROOT = asphalt_io.ROOT
 GROUPS, BLOCKS = asphalt_io.PARAM_GROUPS, asphalt_io.PARAM_BLOCKS
+# the deck variables the tool sets, and the option that sets each
+RESERVED = {"load": "load or --fit load=LO:HI", "mscale": "mscale", "time": "time", "params": "params",
+            "prefix": "out", "sample": "sample", "stop_rut": "target (1.5 x its deepest rut)",
+            "every": "rows-every"}
 DEFAULT_LOAD = 700.0
 
 
@@ -84,8 +88,11 @@ class Problem:
 
     def settings(self):
         a = self.args
+        # everything a run's curve depends on (the target only through the stopping depth)
         return {"scene": a.scene, "sample": os.path.abspath(a.sample), "time": a.time, "mscale": a.mscale,
-                "params": os.path.abspath(a.params), "var": sorted(a.var), "names": self.names}
+                "params": os.path.abspath(a.params), "var": sorted(a.var), "names": self.names,
+                "load": None if "load" in self.names else a.load, "stop_rut": a.stop_rut,
+                "rows_every": a.rows_every}
 
     @staticmethod
     def key(values):
@@ -97,16 +104,12 @@ class Problem:
             json.dump({"settings": self.settings(), "runs": list(self.cache.values())}, f)
         os.replace(tmp, self.cache_path)
 
-    def deck_inputs(self, point, folder):
-        """The deck's -var words and a parameter file for the point {name: value}."""
-        factors = asphalt_io.group_factors(point)
+    def parameter_file(self, point, folder):
+        """The parameter file of the point {name: value}, scaled by its factors."""
         pfile = os.path.join(folder, "params.vepd")
         with open(pfile, "w") as f:
-            f.write(asphalt_io.scaled_params(factors, self.args.params))
-        words = ["-var", "params", pfile, "-var", "load", repr(point.get("load", self.args.load))]
-        for nv in self.args.var:
-            words += ["-var", *nv.split("=", 1)]
-        return words
+            f.write(asphalt_io.scaled_params(asphalt_io.group_factors(point), self.args.params))
+        return pfile
 
     def run(self, values):
         """The run's rows (t, passes, rut mm, lateral mm) at the point; cached."""
@@ -119,15 +122,16 @@ class Problem:
         os.makedirs(folder, exist_ok=True)
         prefix = os.path.join(folder, "run")
         every = max(1, int(a.rows_every))
-        cmd = [*a.lmp.split(), "-in", f"in.{a.scene}", "-var", "sample", os.path.abspath(a.sample),
-               "-var", "time", repr(a.time), "-var", "mscale", repr(a.mscale), "-var", "every", str(every),
-               "-var", "stop_rut", repr(a.stop_rut), *self.deck_inputs(point, folder),
-               "-var", "prefix", prefix, "-log", prefix + ".log", "-screen", "none", "-nocite"]
+        v = {"time": a.time, "mscale": a.mscale, "every": str(every), "stop_rut": a.stop_rut,
+             "params": self.parameter_file(point, folder), "load": point.get("load", a.load)}
+        v.update(nv.split("=", 1) for nv in a.var)
+        cmd = asphalt_io.deck_command(a.lmp, a.scene, a.sample, prefix, v)
         t0 = time.time()
         r = subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", a.scene), capture_output=True, text=True)
         if r.returncode != 0:
+            # kept in the cache: the runs are deterministic, the same command fails there again
             tail = "\n".join((r.stdout + r.stderr).strip().splitlines()[-5:])
-            raise asphalt_io.InputError(f"the run at {point} failed (exit {r.returncode}; {prefix}.log):\n{tail}")
+            return {"key": list(k), "point": point, "failed": f"exit {r.returncode} ({prefix}.log):\n{tail}"}, True
         d = asphalt_io.read_table(prefix + ".rut.dat", need=("t", "passes", "rut_contact", "lateral_left",
                                                             "lateral_right"))
         entry = {"key": list(k), "point": point, "wall_s": round(time.time() - t0, 2),
@@ -142,12 +146,14 @@ class Problem:
         todo = [v for v in many if self.key(v) not in self.cache]
         with concurrent.futures.ThreadPoolExecutor(max(1, self.args.jobs)) as pool:
             for entry, fresh in pool.map(self.run, todo):
-                if self.new_runs >= self.args.max_runs:
-                    break
                 self.cache[tuple(entry["key"])] = entry
                 self.new_runs += 1
                 self.save()
-        return [self.cache.get(self.key(v)) for v in many]
+        out = [self.cache.get(self.key(v)) for v in many]
+        for e in out:
+            if e is not None and "failed" in e:
+                raise RunFailed(e)
+        return out
 
 
 def curve(entry, x_name, x):
@@ -161,6 +167,10 @@ class OutOfRuns(Exception):
     pass
 
 
+class RunFailed(Exception):
+    """A deck run that failed (its cache entry)."""
+
+
 def read_target(path):
     d = asphalt_io.read_csv(path)
     cols = d.names
@@ -172,6 +182,11 @@ def read_target(path):
     if len(x) < 2 or np.any(np.diff(x) <= 0):
         raise asphalt_io.InputError(f"{path}: {x_name} must increase, with at least 2 rows")
     lateral = np.asarray(d["lateral"], float) if "lateral" in cols else None
+    for name, col in ((x_name, x), ("rut", rut), ("lateral", lateral)):
+        if col is not None and not np.all(np.isfinite(col)):
+            raise asphalt_io.InputError(f"{path}: column {name} has a value that is not a finite number")
+    if not np.any(rut != 0.0):
+        raise asphalt_io.InputError(f"{path}: the rut column is all zero: nothing to fit")
     return x_name, x, rut, lateral
 
 
@@ -240,6 +255,11 @@ def main(argv=None):
     for nv in a.var:
         if "=" not in nv:
             raise asphalt_io.InputError(f"--var {nv!r}: expected NAME=VALUE")
+        if nv.split("=", 1)[0] in RESERVED:
+            raise asphalt_io.InputError(f"--var {nv}: the tool sets {nv.split('=', 1)[0]} itself (use --"
+                                        f"{RESERVED[nv.split('=', 1)[0]]})")
+    if a.max_runs < 1:
+        raise asphalt_io.InputError(f"--max-runs {a.max_runs}: at least 1")
     if not os.path.isfile(a.sample):
         raise asphalt_io.InputError(f"--sample {a.sample}: no such file (make one with tools/make_sample.py)")
     if not os.path.isfile(a.lmp.split()[0]) and shutil.which(a.lmp.split()[0]) is None:
@@ -283,6 +303,9 @@ def main(argv=None):
         if x_name != "t":
             raise asphalt_io.InputError("a target in passes needs --time (s of loading per run)")
         a.time = float(x[-1])
+    if x_name == "t" and a.time < x[-1] * (1 - 1e-9):
+        raise asphalt_io.InputError(f"--time {a.time:g} is shorter than the target ({x[-1]:g} s): the fit would "
+                                    f"compare the target's end with the run's last row; give --time {x[-1]:g} or more")
     # a run that ruts far past the target has said enough: stop it at 1.5 x the target's depth
     a.stop_rut = 1.5e-3 * float(np.max(rut)) + 1e-4
     lo = np.log([bounds[n][0] for n in names])
@@ -296,9 +319,10 @@ def main(argv=None):
         return ref if b[0] <= ref <= b[1] else math.sqrt(b[0] * b[1])
 
     s0 = np.array([default_start(n) for n in names])
-    if np.any(s0 < np.exp(lo)) or np.any(s0 > np.exp(hi)):
+    u0 = (np.log(s0) - lo) / (hi - lo)
+    if np.any(u0 < -1e-9) or np.any(u0 > 1 + 1e-9):
         raise asphalt_io.InputError("--start: the starting point must lie inside the --fit bounds")
-    to_u = lambda v: (np.log(v) - lo) / (hi - lo)
+    to_u = lambda v: np.clip((np.log(v) - lo) / (hi - lo), 0.0, 1.0)
     to_v = lambda u: np.exp(lo + np.clip(u, 0.0, 1.0) * (hi - lo))
     prob = Problem(a, names)
     t_start = time.time()
@@ -311,6 +335,12 @@ def main(argv=None):
         return r
 
     def report(values, entry, fresh):
+        xs = entry[x_name]
+        ends, step = xs[-1], (xs[-1] - xs[-2] if len(xs) > 1 else 0.0)    # (the rows' spacing)
+        if ends < x[-1] - step * (1 + 1e-6) and entry["rut"][-1] < 1e3 * a.stop_rut:
+            raise asphalt_io.InputError(f"the run at {entry['point']} ended at {x_name} = {ends:.4g}, before the "
+                                        f"target's last point ({x[-1]:.4g}), without reaching the stopping depth: "
+                                        f"give a longer --time")
         r = residuals_of(entry)
         prob.order.append(entry)
         print(f"calibrate: run {len(prob.order):3d} " + " ".join(f"{n}={v:.5g}" for n, v in zip(names, values)) +
@@ -355,9 +385,15 @@ def main(argv=None):
             status = f"stopped: {res.message}"
     except OutOfRuns:
         status = f"stopped: --max-runs {a.max_runs} new runs used (the same command goes on from the cache)"
-    # the best point the optimiser saw
+    except RunFailed as e:
+        status = (f"stopped: the run at {e.args[0]['point']} failed, {e.args[0]['failed']}\n(the runs are "
+                  f"deterministic, so the same command stops there again: narrow the --fit bounds)")
+        if not prob.order:
+            raise asphalt_io.InputError(status[len("stopped: "):])
+    # the best point the optimiser saw; the start is its first run (SciPy may move a start
+    # on a bound inside)
     best = min(prob.order, key=lambda e: float(np.sum(residuals_of(e) ** 2)))
-    first = prob.cache[prob.key(s0)]
+    first = prob.order[0]
     fit_pt, start_pt = best["point"], first["point"]
     r = residuals_of(best)
     m_fit, _ = curve(best, x_name, x)
@@ -366,6 +402,7 @@ def main(argv=None):
     summary = {
         "status": status, "fitted": fit_pt, "start": start_pt, "bounds": bounds,
         "misfit_rms_mm": rms, "misfit_relative": rms / math.sqrt(np.mean(rut ** 2)),
+        "misfit_start_rms_mm": math.sqrt(np.mean(residuals_of(first) ** 2)),
         "runs": len(prob.order), "new_runs": prob.new_runs, "target": os.path.abspath(a.target),
         "lateral_weight": a.lateral_weight, "settings": prob.settings(),
         "wall_s": round(time.time() - t_start, 1),
@@ -385,7 +422,7 @@ def main(argv=None):
           f"{len(prob.order)} runs, {prob.new_runs} new; {a.out}/fit.json, fit.png")
     if summary["at_bound"]:
         print(f"calibrate: WARNING: {', '.join(summary['at_bound'])} at a bound: widen --fit to see the optimum")
-    return 0
+    return 1 if "failed" in status else 0
 
 
 if __name__ == "__main__":

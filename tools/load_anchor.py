@@ -16,7 +16,8 @@ the seed says of its unconfined test, section 4.2:
 The proxies and the thresholds are ours; the seed gives the times only (its lab curves,
 Fig. 8, are a picture).  For each proxy the load that meets its target is interpolated
 in log(load)-log(time) between the swept loads; the study's load is the median of the
-three, and their range is the anchor's spread.
+three (a proxy not reached in the sweep gives a bound, which orders by its value), and
+their range is the anchor's spread.
 
   load_anchor.py DIR [--json OUT.json] [--png OUT.png] [--div 0.1] [--crack 0.05]
 
@@ -46,16 +47,17 @@ def skip(t):
 
 
 def divergence_time(unc, conf, div):
-    """The last time within the confined run at which unc <= (1 + div) conf; None if the
-    unconfined rut depth never leaves the band there (then t_div > the confined run)."""
+    """(t_div, horizon): the last time at which unc <= (1 + div) conf, over the times both
+    runs cover; t_div None if the unconfined rut depth never leaves the band there (then
+    t_div > horizon, the end of the comparison)."""
     t = conf["t"]
-    keep = t > skip(t)
+    keep = (t > skip(t)) & (t <= unc["t"][-1])
     t, c = t[keep], conf["rut_contact"][keep]
     if len(t) == 0:
         return None, None
     u = np.interp(t, unc["t"], unc["rut_contact"])
     inside = u <= (1.0 + div) * c
-    if inside.all() or t[-1] > unc["t"][-1]:
+    if inside.all():
         return None, float(t[-1])
     if not inside.any():
         return float(t[0]), float(t[-1])
@@ -68,42 +70,55 @@ def crack_time(unc, crack):
     return (float(unc["t"][hit[0]]) if len(hit) else None), int(made)
 
 
-def finished(log):
-    with open(log, errors="replace") as f:
-        return "wheel-tracking run done" in f.read()
-
-
 def measure(d, name, load, div, crack):
     unc = asphalt_io.read_table(os.path.join(d, f"unconfined_{name}_L{load:g}.rut.dat"))
     keep = unc["t"] > skip(unc["t"])
     t, rut = unc["t"][keep], 1e3 * unc["rut_contact"][keep]
     if len(t) < 20:
-        raise asphalt_io.InputError(f"{d}: the unconfined run at {load:g} N/m has {len(t)} rows after the take-up")
+        return None
     fn = flow_number.flow_numbers(t, rut)["rate"]
     row = {"load": load, "t_end": float(unc["t"][-1]), "rut_end_mm": float(1e3 * unc["rut_contact"][-1]),
            "t_flow": None if fn["at_edge"] else float(fn["flow_number"])}
+    # where a proxy is not reached, the time it is known to exceed
+    row["t_flow_above"] = row["t_end"] if row["t_flow"] is None else None
     row["t_crack"], row["bonds_made"] = crack_time(unc, crack)
+    row["t_crack_above"] = row["t_end"] if row["t_crack"] is None else None
     row["broken_end"] = int(unc["broken"][-1])
     hit20 = np.nonzero(unc["rut_contact"] >= 0.02)[0]
     row["t_20mm"] = float(unc["t"][hit20[0]]) if len(hit20) else None
     cpath = os.path.join(d, f"confined_{name}_L{load:g}.rut.dat")
     if os.path.exists(cpath):
-        row["t_div"], row["t_div_within"] = divergence_time(unc, asphalt_io.read_table(cpath), div)
+        row["t_div"], within = divergence_time(unc, asphalt_io.read_table(cpath), div)
     else:
-        row["t_div"], row["t_div_within"] = None, None
+        row["t_div"], within = None, None
+    row["t_div_above"] = within if row["t_div"] is None else None
     return row
 
 
 def load_for(rows, key):
-    """The load at which the proxy meets its target: log-log interpolation between the two
-    swept loads that bracket it (times fall as the load rises); None when not bracketed."""
-    pts = [(r["load"], r[key]) for r in rows if r[key] is not None]
+    """(load, kind): the load at which the proxy meets its target, by log-log interpolation
+    between the two swept loads that bracket it (times fall as the load rises).  kind
+    'exact'; 'above' when the bracket's time at the lower load is only a bound (the proxy
+    not reached in that run: the load is at least the value given), or when every swept
+    load's time is above the target (the load is above the highest swept one, given);
+    'below' when every time is below it; (None, None) without a usable sweep."""
     target = TARGETS[key]
-    for (l0, t0), (l1, t1) in zip(pts, pts[1:]):
-        if (t0 - target) * (t1 - target) <= 0 and t0 != t1:
+    pts = []
+    for r in rows:
+        if r[key] is not None:
+            pts.append((r["load"], r[key], False))
+        elif r.get(key + "_above") is not None:
+            pts.append((r["load"], r[key + "_above"], True))    # t > that
+    known = [(L, t, b) for L, t, b in pts if not b or t >= target]   # a bound below the target says nothing
+    for (l0, t0, b0), (l1, t1, b1) in zip(known, known[1:]):
+        if t0 >= target >= t1 and t0 != t1 and not b1:
             w = math.log(target / t0) / math.log(t1 / t0)
-            return math.exp(math.log(l0) + w * math.log(l1 / l0))
-    return None
+            return math.exp(math.log(l0) + w * math.log(l1 / l0)), "above" if b0 else "exact"
+    if known and all(t >= target for _, t, _ in known):
+        return known[-1][0], "above"
+    if known and all(t < target for _, t, _ in known):
+        return known[0][0], "below"
+    return None, None
 
 
 def plot(rows, png):
@@ -115,6 +130,9 @@ def plot(rows, png):
         pts = [(r["load"], r[key]) for r in rows if r[key] is not None]
         if pts:
             ax.plot(*zip(*pts), "o-", color=f"C{k}", label=label)
+        up = [(r["load"], r[key + "_above"]) for r in rows if r[key] is None and r.get(key + "_above")]
+        if up:
+            ax.plot(*zip(*up), "^", color=f"C{k}", mfc="none", label=f"(not reached by then: {key} later)")
         ax.axhline(TARGETS[key], color=f"C{k}", ls=":", lw=1)
         ax.text(rows[-1]["load"], TARGETS[key], f" seed: {TARGETS[key]:g} s", color=f"C{k}", va="bottom",
                 ha="right", fontsize=8)
@@ -138,13 +156,21 @@ def main(argv=None):
     p.add_argument("--json", help="write the table and the anchored load here")
     p.add_argument("--png", help="write the figure here")
     a = p.parse_args(argv)
+    if not a.div > 0:
+        raise asphalt_io.InputError(f"--div {a.div}: the band must be > 0 (0.1: 10 %)")
+    if not 0 < a.crack < 1:
+        raise asphalt_io.InputError(f"--crack {a.crack}: the broken fraction must be in (0, 1) (0.05: 5 %)")
     for path, opt in ((a.json, "--json"), (a.png, "--png")):
         if path:
             asphalt_io.output_path(path, opt)
     loads, left = [], []
     for f in glob.glob(os.path.join(a.dir, f"unconfined_{a.name}_L*.rut.dat")):
-        L = float(re.search(r"_L([0-9.]+)\.rut\.dat$", f).group(1))
-        done = all(finished(os.path.join(a.dir, f"{scene}_{a.name}_L{L:g}.log"))
+        m = re.search(r"_L([0-9]+(?:\.[0-9]*)?)\.rut\.dat$", f)
+        if not m:
+            print(f"load_anchor: {os.path.basename(f)}: not a load in N/m after _L: left out")
+            continue
+        L = float(m.group(1))
+        done = all(asphalt_io.run_done(os.path.join(a.dir, f"{scene}_{a.name}_L{L:g}"))
                    for scene in ("unconfined", "confined")
                    if os.path.exists(os.path.join(a.dir, f"{scene}_{a.name}_L{L:g}.log")))
         (loads if done else left).append(L)
@@ -155,28 +181,50 @@ def main(argv=None):
     if len(loads) < 2:
         raise asphalt_io.InputError(f"{a.dir}: fewer than two unconfined_{a.name}_L<load>.rut.dat (a sweep needs "
                                     f"two loads or more: tools/reproduce_study.sh --anchor)")
-    rows = [measure(a.dir, a.name, L, a.div, a.crack) for L in loads]
+    rows = []
+    for L in loads:
+        r = measure(a.dir, a.name, L, a.div, a.crack)
+        if r is None:
+            print(f"load_anchor: the unconfined run at {L:g} N/m has fewer than 20 rows after the take-up: left out")
+        else:
+            rows.append(r)
+    if len(rows) < 2:
+        raise asphalt_io.InputError(f"{a.dir}: fewer than two usable loads")
     fmt = lambda v: "–" if v is None else f"{v:.0f}"
     print("| load (N/m) | t_div (s) | t_flow (s) | t_crack (s) | time to 20 mm (s) | rut at the end (mm) | "
           "broken / made |")
     print("|---|---|---|---|---|---|---|")
     for r in rows:
-        div = fmt(r["t_div"]) if r["t_div"] is not None or r["t_div_within"] is None else f"> {r['t_div_within']:.0f}"
-        print(f"| {r['load']:g} | {div} | {fmt(r['t_flow'])} | {fmt(r['t_crack'])} | {fmt(r['t_20mm'])} | "
+        cell = {k: fmt(r[k]) if r[k] is not None or r.get(k + "_above") is None else f"> {r[k + '_above']:.0f}"
+                for k in TARGETS}
+        print(f"| {r['load']:g} | {cell['t_div']} | {cell['t_flow']} | {cell['t_crack']} | {fmt(r['t_20mm'])} | "
               f"{r['rut_end_mm']:.2f} at {r['t_end']:.0f} s | {r['broken_end']} / {r['bonds_made']} |")
-    anchored = {k: load_for(rows, k) for k in TARGETS}
-    found = sorted(v for v in anchored.values() if v is not None)
-    chosen = float(np.median(found)) if found else None
-    for k, v in anchored.items():
-        print(f"load_anchor: {k} = {TARGETS[k]:g} s at {'no swept bracket' if v is None else f'{v:.0f} N/m'}")
-    if chosen is None:
-        print("load_anchor: no proxy is bracketed by the swept loads: sweep a wider range")
+    found = {k: load_for(rows, k) for k in TARGETS}
+    anchored = {k: v for k, (v, _) in found.items()}
+    word = {"exact": "", "above": ">= ", "below": "<= "}
+    for k, (v, kind) in found.items():
+        where = "no usable sweep" if v is None else f"{word[kind]}{v:.0f} N/m" + (
+            " (above the highest swept load)" if kind == "above" and v == rows[-1]["load"] else
+            " (below the lowest swept load)" if kind == "below" else "")
+        print(f"load_anchor: {k} = {TARGETS[k]:g} s at {where}")
+    # the median of the proxies' loads; a bound orders by its value, and the median is a
+    # bound only when the middle one is
+    known = sorted((v, kind) for v, kind in found.values() if v is not None)
+    chosen = kind = None
+    if known:
+        chosen, kind = known[(len(known) - 1) // 2] if len(known) % 2 else (
+            0.5 * (known[len(known) // 2 - 1][0] + known[len(known) // 2][0]), "exact")
+        if len(known) % 2 == 0 and any(k != "exact" for _, k in known[len(known) // 2 - 1:len(known) // 2 + 1]):
+            kind = "bound"
+        print(f"load_anchor: the median of {len(known)} proxies' loads, {word.get(kind, '~')}{chosen:.0f} N/m "
+              f"(they span {known[0][0]:.0f}-{known[-1][0]:.0f} N/m)")
     else:
-        print(f"load_anchor: the median, {chosen:.0f} N/m (the proxies span {found[0]:.0f}-{found[-1]:.0f} N/m)")
+        print("load_anchor: no proxy is bracketed by the swept loads: sweep a wider range")
     if a.json:
         with open(a.json, "w") as f:
             json.dump({"rows": rows, "targets": TARGETS, "div": a.div, "crack": a.crack,
-                       "anchored": anchored, "median": chosen}, f, indent=1)
+                       "anchored": anchored, "anchored_kind": {k: kd for k, (_, kd) in found.items()},
+                       "median": chosen, "median_kind": kind}, f, indent=1)
     if a.png:
         plot(rows, a.png)
     return 0

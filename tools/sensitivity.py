@@ -22,7 +22,8 @@ The effect of a level on a structure is its quantity minus the base's on the sam
 structure (paired); the effect's mean over the structures and its 95 % interval (Student
 t, n - 1 degrees of freedom) are reported in % of the base's mean.  An unconfined run
 that does not reach 20 mm by the end of its time is censored: its time to 20 mm is at
-least the run's end, and an effect computed from it is marked '>' (a bound).  Writes
+least the run's end: an effect is then a bound, '>' (the level's run censored: at least)
+or '<' (the base's: at most), without an interval, or unknown (both).  Writes
 OUT/sensitivity.json, OUT/sensitivity.md (the table) and OUT/tornado.png."""
 
 import argparse
@@ -56,18 +57,10 @@ def settings_of(study):
     return {k: float(words[k]) for k in ("load", "mscale", "time")}
 
 
-def finished(prefix):
-    try:
-        with open(prefix + ".log", errors="replace") as f:
-            return "wheel-tracking run done" in f.read()
-    except OSError:
-        return False
-
-
 def quantity(prefix, scene, time):
     """(value, censored): the unconfined time to 20 mm (s), the confined rut depth at the
     end (mm); None if the run is not finished."""
-    if not finished(prefix):
+    if not asphalt_io.run_done(prefix):
         return None, False
     d = asphalt_io.read_table(prefix + ".rut.dat", need=("t", "rut_contact"))
     if scene == "confined":
@@ -84,16 +77,13 @@ def t95(n):
 
 
 def command(a, st, scene, seed, param, level, prefix, pfile):
-    load = st["load"] * (level if param == "load" else 1.0)
-    cmd = [*a.lmp.split(), "-in", f"in.{scene}", "-var", "sample",
-           os.path.join(a.study, f"sample_203_s{seed}.data"), "-var", "time", repr(st["time"]),
-           "-var", "mscale", repr(st["mscale"]), "-var", "load", repr(load), "-var", "every", "2000",
-           "-var", "prefix", prefix, "-log", prefix + ".log", "-screen", "none", "-nocite"]
+    v = {"time": st["time"], "mscale": st["mscale"], "load": st["load"] * (level if param == "load" else 1.0),
+         "every": "2000"}
     if pfile:
-        cmd += ["-var", "params", pfile]
+        v["params"] = pfile
     if scene == "unconfined":
-        cmd += ["-var", "stop_rut", "0.02"]
-    return cmd
+        v["stop_rut"] = "0.02"
+    return asphalt_io.deck_command(a.lmp, scene, os.path.join(a.study, f"sample_203_s{seed}.data"), prefix, v)
 
 
 def main(argv=None):
@@ -131,7 +121,7 @@ def main(argv=None):
     base = {(s, seed): os.path.join(a.study, f"{s}_203_s{seed}_static") for s in scenes for seed in seeds}
     todo, cost = [], {}
     for (s, seed), prefix in base.items():
-        if os.path.exists(prefix + ".wall") and finished(prefix):
+        if os.path.exists(prefix + ".wall") and asphalt_io.run_done(prefix):
             with open(prefix + ".wall") as f:
                 cost.setdefault(s, []).append(float(f.read().split()[0]))
     runs = {}
@@ -146,9 +136,9 @@ def main(argv=None):
                 for seed in seeds:
                     prefix = os.path.join(out, f"{s}_203_s{seed}_{x}_{lv:g}")
                     runs[(x, lv, s, seed)] = prefix
-                    if not finished(prefix):
+                    if not asphalt_io.run_done(prefix):
                         todo.append((command(a, st, s, seed, x, lv, prefix, pfile), s, prefix))
-    missing_base = [os.path.basename(v) for v in base.values() if not finished(v)]
+    missing_base = [os.path.basename(v) for v in base.values() if not asphalt_io.run_done(v)]
     est = sum(np.mean(cost[s]) if s in cost else float("nan") for _, s, _ in todo)
     print(f"sensitivity: {len(runs)} runs ({len(params)} parameters x {len(levels)} levels x {len(scenes)} scenes "
           f"x {len(seeds)} structures), {len(todo)} to do, about {est / 3600:.1f} CPU hours from the base runs' "
@@ -170,22 +160,30 @@ def main(argv=None):
     table = []
     for s in scenes:
         b = {seed: quantity(base[(s, seed)], s, st["time"]) for seed in seeds}
-        bvals = [v for v, _ in b.values() if v is not None]
         for x in params:
             for lv in levels:
-                diffs, bound = [], False
+                # paired differences; a censored time to 20 mm is only a lower bound, so a
+                # difference is a lower bound ('>') when the level's run is censored, an
+                # upper bound ('<') when the base's is, and unknown when both are
+                diffs, refs, bounds = [], [], set()
                 for seed in seeds:
                     q, cens = quantity(runs[(x, lv, s, seed)], s, st["time"])
                     if q is None or b[seed][0] is None:
                         continue
-                    bound = bound or cens or b[seed][1]
+                    if cens and b[seed][1]:
+                        bounds.add("unknown")
+                        continue
+                    if cens or b[seed][1]:
+                        bounds.add(">" if cens else "<")
                     diffs.append(q - b[seed][0])
+                    refs.append(b[seed][0])
+                bound = "unknown" if "unknown" in bounds or len(bounds) > 1 else (bounds.pop() if bounds else "")
                 row = {"scene": s, "param": x, "level": lv, "n": len(diffs), "censored": bound}
-                if diffs and bvals:
-                    m = float(np.mean(diffs))
-                    ref = float(np.mean(bvals))
+                if diffs and bound != "unknown":
+                    m, ref = float(np.mean(diffs)), float(np.mean(refs))
+                    # (no interval for bounds: the censored differences are not samples)
                     half = t95(len(diffs)) * float(np.std(diffs, ddof=1)) / math.sqrt(len(diffs)) \
-                        if len(diffs) > 1 else None
+                        if len(diffs) > 1 and not bound else None
                     row.update(mean=m, half=half, base=ref, rel=100 * m / ref,
                                rel_half=None if half is None else 100 * half / ref)
                 table.append(row)
@@ -195,7 +193,7 @@ def main(argv=None):
              "|---|---|---|---|---|---|"]
     what = {"unconfined": "time to 20 mm", "confined": f"rut at {st['time']:g} s"}
     for r in table:
-        eff = "–" if "rel" not in r else f"{'>' if r['censored'] else ''}{r['rel']:+.1f}"
+        eff = "–" if "rel" not in r else f"{r['censored']}{r['rel']:+.1f}"
         ci = "–" if r.get("rel_half") is None else f"±{r['rel_half']:.1f}"
         lines.append(f"| {r['scene']} ({what[r['scene']]}) | {LABELS.get(r['param'], r['param'])} | "
                      f"{r['level']:g} | {r['n']} | {eff} | {ci} |")

@@ -179,7 +179,7 @@ def run_record(prefix, stop_rut, height=0.05, t_ref=600.0):
             wall = float(f.read().split()[0])
     with open(prefix + ".log") as f:
         log = f.read()
-    done = "wheel-tracking run done" in log
+    done = asphalt_io.run_done(prefix)
     t, rut = d["t"], d["rut_contact"]
     rec = {"name": name, "scene": scene, "width": width, "seed": int(seed), "loading": loading,
            "done": done, "wall_s": wall, "t_end": float(t[-1]), "passes_end": float(d["passes"][-1]),
@@ -390,10 +390,12 @@ BOTH = ("confined", "unconfined")
 QUANTITIES = (
     ("rut_mm_at_600", "rut depth at 600 s (mm)", ("confined",)),
     ("t_20mm", "loading time to 20 mm (s)", ("unconfined",)),
-    ("rut_mm", "rut depth at the end (mm)", ("unconfined", "cyclic")),
+    # (an unconfined run stopped at 20 mm ends near 20 mm, PRD near 40 %, by the stopping
+    # rule: their statistics say nothing; the cyclic runs' end is their last pass)
+    ("rut_mm", "rut depth at the end (mm)", ("cyclic",)),
     ("broken", "bonds broken at the end", BOTH),
     ("wts_mm_per_1000_cycles", "EN 12697-22 WTS (mm per 1000 cycles, second half)", BOTH),
-    ("prd_percent", "EN 12697-22 PRD (% of the height)", BOTH),
+    ("prd_percent", "EN 12697-22 PRD (% of the height)", ("confined",)),
     ("wall_mean_late", "mean wall force over the second half (N/m)", ("confined",)),
     ("wall_mean", "mean wall force at the end (N/m)", ("confined",)),
     ("wall_left", "left wall force at the end (N/m)", ("confined",)),
@@ -458,9 +460,12 @@ def comparison(recs):
     out = {"scenes": {}, "width": {}}
     lines = ["| scene | quantity | n | mean | sd | 95 % CI of the mean | range / mean | per seed | note |",
              "|---|---|---|---|---|---|---|---|---|"]
-    for (scene, width, loading), rs in sorted(groups.items()):
+    for (scene, width, loading), every in sorted(groups.items()):
+        # a run that did not finish (running, stopped, failed) is left out of the statistics
+        rs = [r for r in every if r["done"]]
+        left = [r["seed"] for r in every if not r["done"]]
         entry = {"scene": scene, "width": width, "loading": loading, "seeds": [r["seed"] for r in rs],
-                 "quantities": {}}
+                 "left_out_unfinished": left, "quantities": {}}
         out["scenes"][f"{scene}_{width}_{loading}"] = entry
         for key, label, scenes in QUANTITIES:
             if scene not in scenes and loading not in scenes:
@@ -468,7 +473,10 @@ def comparison(recs):
             st = scene_stats([value(r, key) for r in rs], [r["seed"] for r in rs])
             if st is None:
                 continue
-            st.update(label=label, note=stat_note(key, rs))
+            note = stat_note(key, rs)
+            if left:
+                note = "; ".join(x for x in (note, "unfinished, left out: seed " + ", ".join(map(str, left))) if x)
+            st.update(label=label, note=note)
             entry["quantities"][key] = st
             per = ", ".join(f"s{s} {v:.4g}" for s, v in zip(st["seeds"], st["values"]))
             lines.append(f"| {scene} {width_label(width)}{'' if loading == 'static' else ', ' + loading} | {label} | "
@@ -488,6 +496,11 @@ def comparison(recs):
                       "n_203": a["n"], "n_254": b["n"], "ratio": ratio(b["mean"], a["mean"]), "label": label})
             out["width"][f"{scene}_{key}"] = w
             verdict = {None: "–", True: "inside the spread", False: "outside the spread"}[w["inside_spread"]]
+            # what the scene statistics had to say (a time to 20 mm not reached is not in the mean)
+            said = "; ".join(f"{wd}: {q['note']}" for wd, q in (("203.3", a), ("254", b)) if q.get("note"))
+            if said:
+                verdict += f" ({said})"
+                w["note"] = said
             wl.append(f"| {scene} | {label} | {a['mean']:.4g} ({a['n']}) | {b['mean']:.4g} ({b['n']}) | "
                       f"{fmt(w['ratio'], '{:.3f}')} | {w['diff']:+.4g} | {ci_text(w['ci95'])} | {verdict} |")
     return out, "\n".join(lines), "\n".join(wl)

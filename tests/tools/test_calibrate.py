@@ -50,10 +50,26 @@ for name, want in WANT.items():
           abs(got / want - 1) < 0.02)
 check(f"the misfit is below 1 % of the target's RMS ({100 * res['misfit_relative']:.3g} %)",
       res["misfit_relative"] < 0.01)
-check("the start's misfit was not small (the fit moved)", res["start"] != res["fitted"])
+check(f"the fit moved: the start's misfit {res['misfit_start_rms_mm']:.3g} mm is more than 10 x the fit's",
+      res["misfit_start_rms_mm"] > 10 * res["misfit_rms_mm"])
 check("fit.csv and fit.png are written",
       all(os.path.getsize(os.path.join(work, "cal", f)) > 0 for f in ("fit.csv", "fit.png")))
 check("nothing is at a bound", res["at_bound"] == [])
+
+# a start on a bound (SciPy moves it inside; the start reported is the first run)
+rc, out = tool("--target", target, "--fit", "load=400:1400", "--start", "load=400", "--out", "edge",
+               "--max-runs", "2")
+check(f"a start on a bound runs ({out.strip()[-160:]})", rc == 0 and "Traceback" not in out
+      and json.load(open(os.path.join(work, "edge", "fit.json")))["start"]["load"] >= 400.0)
+# the cache keeps the settings the curves depend on: another fixed load is refused
+rc, out = tool("--target", target, "--fit", "viscosity=0.5:2", "--load", "850", "--out", "fixed", "--max-runs", "1")
+rc2, out2 = tool("--target", target, "--fit", "viscosity=0.5:2", "--load", "600", "--out", "fixed", "--max-runs", "1")
+check(f"a cache made at another --load is refused ({out2.strip()[-120:]})",
+      rc == 0 and rc2 == 1 and "was made with other settings" in out2)
+# a run that fails (a time step far above the packing's limit): the fit stops, says why
+rc, out = tool("--target", target, "--fit", "load=400:1400", "--var", "dt=1e-2", "--out", "fails")
+check(f"a failed run stops the fit with its message ({out.strip()[-200:]})",
+      rc == 1 and "failed" in out and "narrow the --fit bounds" in out and "Traceback" not in out)
 
 # bad input: a clear message, exit status 1, no traceback
 bad = os.path.join(work, "bad.csv")
@@ -65,7 +81,10 @@ for args, msg in [
     (["--target", target, "--fit", "load=400:900", "--start", "viscosity=1"], "--start viscosity: not fitted"),
     (["--target", target, "--fit", "vepd:Ekm=0.5:2"], "no vepd:Ekm to scale"),
     (["--target", bad, "--fit", "load=400:900"], "the target needs a column t (s) or passes, and rut (mm)"),
+    (["--target", target, "--fit", "load=400:900", "--time", "1"], "is shorter than the target"),
+    (["--target", target, "--fit", "load=400:900", "--var", "load=900"], "the tool sets load itself"),
+    (["--target", target, "--fit", "load=400:900", "--max-runs", "0"], "--max-runs 0: at least 1"),
 ]:
-    rc, out = tool(*args, "--out", "bad", "--max-runs", "1")
+    rc, out = tool("--out", "bad", "--max-runs", "1", *args)
     check(f"refused: {msg}", rc == 1 and msg in out and "Traceback" not in out)
 sys.exit(check.finish())

@@ -58,6 +58,36 @@ check(f"a proxy not reached in the run is None (t_crack at 400 N/m would be {t_c
       row[400]["t_crack"] is None)
 check("the figure is written", os.path.getsize(os.path.join(work, "anchor.png")) > 0)
 
+# a second sweep as the real one: the divergence never reached within the confined runs (a
+# bound above the highest load), an unconfined run stopped (at 20 mm) before its confined
+# twin ends, a file that names no load
+work2 = tempfile.mkdtemp(prefix="asphalt-anchor2-")
+work_saved, work = work, work2
+for L in (400.0, 500.0, 600.0, 700.0):
+    t = np.arange(0.0, 600.5, 0.5)
+    unc = 1.0 + 0.01 * t + 2e-8 * (t - t_flow(L)) ** 3
+    broken = np.floor(0.05 * MADE * t / t_crack(L))
+    end = {600.0: 320.0, 700.0: 80.0}.get(L, 600.0)       # stopped (at 20 mm, say) at 320 s and 80 s
+    write(f"unconfined_203_s1_L{L:g}", t[t <= end], unc[t <= end], broken[t <= end])
+    tc = t[t <= 100.0]
+    write(f"confined_203_s1_L{L:g}", tc, unc[: len(tc)] / 1.05, broken[: len(tc)])   # always within 10 %
+write("unconfined_203_s1_L1e3", t, unc, broken)
+work = work_saved
+r = subprocess.run([sys.executable, TOOL, work2, "--json", os.path.join(work2, "a.json")], capture_output=True,
+                   text=True)
+print(r.stdout + r.stderr)
+res2 = json.load(open(os.path.join(work2, "a.json")))
+row2 = {r_["load"]: r_ for r_ in res2["rows"]}
+check("a file that names no load is left out and said so", "L1e3.rut.dat: not a load" in r.stdout)
+check(f"the divergence is compared only while both runs go on: > 80 s at 700 N/m ({row2[700]['t_div_above']})",
+      row2[700]["t_div"] is None and abs(row2[700]["t_div_above"] - 80.0) < 1.0)
+check("t_div never reached: the load is a bound above the highest swept load",
+      res2["anchored_kind"]["t_div"] == "above" and res2["anchored"]["t_div"] == 700.0)
+check(f"the median of three with that bound is the middle exact one ({res2['median']:.1f}, {res2['median_kind']})",
+      res2["median_kind"] == "exact" and abs(res2["median"] / 550.0 - 1) < 0.02)
+r = subprocess.run([sys.executable, TOOL, work2, "--crack", "0"], capture_output=True, text=True)
+check(f"--crack 0 refused ({r.stderr.strip()})", r.returncode == 1 and "must be in (0, 1)" in r.stderr)
+
 r = subprocess.run([sys.executable, TOOL, os.path.join(work, "nothing-here")], capture_output=True, text=True)
 check(f"an empty folder is refused with a message ({r.stderr.strip()})",
       r.returncode == 1 and "fewer than two" in r.stderr and "Traceback" not in r.stderr)

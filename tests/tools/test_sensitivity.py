@@ -69,8 +69,9 @@ check(f"paired effect: mean -20 s = {100 * -20 / mean_base:.1f} % of the base me
 # differences -10, -20, -30: sd 10, t(0.975, 2) = 4.303
 want = 4.3027 * 10.0 / np.sqrt(3) / mean_base * 100
 check(f"its 95 % interval, Student t with 2 dof: ±{want:.2f} % ({u['rel_half']:.3f})", abs(u["rel_half"] - want) < 0.01)
-check("a run that does not reach 20 mm makes the effect a bound", row[("unconfined", 1.2)]["censored"] and
-      not u["censored"])
+check("a level's run that does not reach 20 mm makes the effect a lower bound, without an interval",
+      row[("unconfined", 1.2)]["censored"] == ">" and row[("unconfined", 1.2)]["rel_half"] is None
+      and not u["censored"])
 c = row[("confined", 1.2)]
 check(f"confined: rut at the end x 0.9 on every structure is -10 % ({c['rel']:.3f})", abs(c["rel"] + 10.0) < 1e-9)
 check("the table and the tornado plot are written",

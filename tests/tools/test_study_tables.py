@@ -197,6 +197,9 @@ for width in R:
                    "wall_right": np.full(n, wm + 5), "broken": np.round(50 * seed * tt / 600),
                    "aa_touching": 100 + seed * tt / 60, "touching": 400 + tt, "mean_dve": 0.005 * tt / 600,
                    "mean_dep": 0.1 * seed * tt / 600}, wall_s=1800)
+# a sixth structure still running (its log not done): left out of the statistics, and said so
+write_run(big, "confined_203_s6_static", t[:100], {"rut_contact": 1e-3 * 50.0 * t[:100] / 600,
+          "wall_left": np.full(100, -500.0), "wall_right": np.full(100, 500.0)}, wall_s=100, done=False)
 S = {"203": [1.0, 1.1, 1.2, 1.3, 1.4], "254": [1.25, 1.4, 1.55]}    # time scales of the Francken curves
 want5 = {}
 for width in S:
@@ -249,8 +252,12 @@ check(f"5 + 3 seeds: runs without error ({r.stderr[-300:]})", r.returncode == 0)
 st = json.load(open(os.path.join(big, "study.json")))
 runs = {x["name"]: x for x in st["runs"]}
 sc = st["scenes"]
-check(f"16 runs, 4 scenes ({len(runs)}, {sorted(sc)})", len(runs) == 16 and len(sc) == 4)
+check(f"17 runs (one unfinished), 4 scenes ({len(runs)}, {sorted(sc)})", len(runs) == 17 and len(sc) == 4)
 # confined 203.3 mm, 5 seeds: rut at 600 s, t(0.975, 4) = 2.776
+check("an unfinished run is left out of the scene statistics and named in the notes",
+      sc["confined_203_static"]["left_out_unfinished"] == [6] and
+      sc["confined_203_static"]["quantities"]["wall_mean"]["n"] == 5 and
+      "unfinished, left out: seed 6" in sc["confined_203_static"]["quantities"]["wall_mean"]["note"])
 q = sc["confined_203_static"]["quantities"]["rut_mm_at_600"]
 m, sd, ci = expected_ci(R["203"], T975[4])
 check(f"5 seeds: n 5, mean {m}, sd {sd:.5f} ({q['n']}, {q['mean']}, {q['sd']})",
@@ -280,8 +287,8 @@ check(f"width, wall force: difference {d:+.3f}, Welch [{ci[0]:.2f}, {ci[1]:.2f}]
       and w["inside_spread"] is False)
 cmp_md = open(os.path.join(big, "comparison.md")).read()
 check("comparison.md: inside and outside the spread",
-      "| confined | rut depth at 600 s (mm) |" in cmp_md and "inside the spread |" in cmp_md
-      and "outside the spread |" in cmp_md)
+      "| confined | rut depth at 600 s (mm) |" in cmp_md and "inside the spread" in cmp_md
+      and "outside the spread (203.3: unfinished, left out: seed 6) |" in cmp_md)
 # EN 12697-22: a rut linear in time is linear in the cycles (passes / 2): WTS is its slope
 for width in R:
     for k, r600 in enumerate(R[width]):
@@ -389,7 +396,7 @@ check(f"cyclic: static after the same impulse, half that ({cy['static_same_impul
       abs(cy["static_same_impulse_mm"][-1] - 0.5 * n * TP) < 1e-6)
 check(f"cyclic: growth per pass 0.1 mm ({cy['peak_growth_per_pass_mm']:.4f})", abs(cy["peak_growth_per_pass_mm"] - 0.1) < 2e-3)
 one = [x for x in open(os.path.join(cw, "comparison.md")).read().splitlines()
-       if x.startswith("| unconfined 203.3 mm | EN 12697-22 PRD")]
+       if x.startswith("| unconfined 203.3 mm | EN 12697-22 WTS")]
 cells = [c.strip() for c in one[0].strip("|").split("|")] if len(one) == 1 else []
 check(f"one structure: n = 1, no sd and no interval ('–') ({one})", cells[2:3] + cells[4:6] == ["1", "–", "–"])
 r = subprocess.run([sys.executable, os.path.join(TOOLS, "study_tables.py"), tempfile.mkdtemp()],
