@@ -20,6 +20,7 @@ three (a proxy not reached in the sweep gives a bound, which orders by its value
 their range is the anchor's spread.
 
   load_anchor.py DIR [--json OUT.json] [--png OUT.png] [--div 0.1] [--crack 0.05]
+  (--png also writes OUT_curves.png: the sweep's rut depths against time)
 
 DIR holds unconfined_203_s1_L<load>.rut.dat (the unconfined runs, to 600 s or 20 mm) and
 confined_203_s1_L<load>.rut.dat (100 s), as tools/reproduce_study.sh --anchor writes."""
@@ -132,17 +133,44 @@ def plot(rows, png):
             ax.plot(*zip(*pts), "o-", color=f"C{k}", label=label)
         up = [(r["load"], r[key + "_above"]) for r in rows if r[key] is None and r.get(key + "_above")]
         if up:
-            ax.plot(*zip(*up), "^", color=f"C{k}", mfc="none", label=f"(not reached by then: {key} later)")
+            ax.plot(*zip(*up), "^", color=f"C{k}", mfc="none", label=f"{label}: not by then (later)")
         ax.axhline(TARGETS[key], color=f"C{k}", ls=":", lw=1)
         ax.text(rows[-1]["load"], TARGETS[key], f" seed: {TARGETS[key]:g} s", color=f"C{k}", va="bottom",
                 ha="right", fontsize=8)
     ax.set_xscale("log")
     ax.set_yscale("log")
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
+    ax.set_xticks([r["load"] for r in rows])
+    ax.xaxis.set_major_formatter(ScalarFormatter())
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.yaxis.set_major_formatter(ScalarFormatter())
     ax.set_xlabel("wheel load (N/m)")
     ax.set_ylabel("time (s of loading)")
     ax.set_title("203.3 mm unconfined, seed 1: the seed's three times against the load", fontsize=9)
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3, which="both")
+    asphalt_io.save_figure(fig, png)
+
+
+def plot_curves(d, name, rows, png):
+    """The sweep's rut depths against the loading time: unconfined solid, confined dashed."""
+    plt = asphalt_io.pyplot()
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for k, r in enumerate(rows):
+        for scene, style in (("unconfined", "-"), ("confined", "--")):
+            path = os.path.join(d, f"{scene}_{name}_L{r['load']:g}.rut.dat")
+            if os.path.exists(path):
+                t = asphalt_io.read_table(path, need=("t", "rut_contact"))
+                ax.plot(t["t"], 1e3 * t["rut_contact"], style, color=f"C{k}",
+                        label=f"{r['load']:g} N/m" if scene == "unconfined" else None)
+    for tt in TARGETS.values():
+        ax.axvline(tt, color="0.6", ls=":", lw=1)
+    ax.set_xlabel("equivalent static loading time (s)")
+    ax.set_ylabel("rut depth since first contact (mm)")
+    ax.set_title("the load sweep: unconfined (solid) and confined to 100 s (dashed); dotted: 50, 200, 480 s",
+                 fontsize=8)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
     asphalt_io.save_figure(fig, png)
 
 
@@ -227,6 +255,7 @@ def main(argv=None):
                        "median": chosen, "median_kind": kind}, f, indent=1)
     if a.png:
         plot(rows, a.png)
+        plot_curves(a.dir, a.name, rows, os.path.splitext(a.png)[0] + "_curves.png")
     return 0
 
 

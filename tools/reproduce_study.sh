@@ -5,11 +5,12 @@
 #                            [--time 600] [--cyclic-passes 40] [--cyclic-mscale 100]
 #                            [--cyclic-scenes "unconfined confined"] [--cyclic-every 100] [--only PATTERN]
 #                            [--post-only] [--quick] [--lmp PATH (no set-up: that lmp)]
-#                            [--load 700] [--seeds-203 "1 2 3 4 5"] [--seeds-254 "1 2 3"]
+#                            [--load 556] [--seeds-203 "1 2 3 4 5"] [--seeds-254 "1 2 3"]
 #                            [--anchor [--anchor-loads "400 500 600 700 850 1000"]]
 # Static runs (DIR): confined and unconfined x 203.3 mm (random structures --seeds-203) and
 # 254 mm (--seeds-254), --time s of loading (the equivalent static loading time of seed
-# Fig. 7) under --load N/m. The unconfined runs stop at a rut depth of 20 mm (-var
+# Fig. 7) under --load N/m (default 556: the load anchored on the seed's three times by
+# --anchor, docs/results.md "Issue 20"; the decks' own default is the estimate 700). The unconfined runs stop at a rut depth of 20 mm (-var
 # stop_rut 0.02, checked at every output). A folder keeps the runs of one load, density
 # scaling and time (DIR/settings.txt): another is refused.
 # --anchor: instead, the load sweep of issue 20 (DIR/anchor): the 203.3 mm sample 1,
@@ -34,7 +35,7 @@ ROOT=$(pwd)
 PY=/usr/bin/python3
 OUT=study MSCALE=1e4 JOBS=2 LOADING=static TIME=600 QUICK=0 EVERY=2000 FRAMES=12
 CPASSES=40 CMSCALE=100 CEVERY=100 CSCENES="unconfined confined" ONLY="*" POST=0 LMP=""
-LOAD=700 SEEDS203="1 2 3 4 5" SEEDS254="1 2 3" ANCHOR=0 ALOADS="400 500 600 700 850 1000"
+LOAD=556 SEEDS203="1 2 3 4 5" SEEDS254="1 2 3" ANCHOR=0 ALOADS="400 500 600 700 850 1000"
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) OUT=$2; shift 2 ;;

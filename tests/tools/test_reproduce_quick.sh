@@ -27,7 +27,7 @@ check "the cyclic comparison table" "grep -q 'Cyclic against static loading' '$O
 "$ROOT/tools/reproduce_study.sh" --quick --loading both --lmp "$LMP" --out "$OUT" > "$OUT/second.txt" 2>&1
 check "a rerun keeps the finished runs" "grep -q 'reproduce_study: 0 runs' '$OUT/second.txt'"
 "$ROOT/tools/reproduce_study.sh" --quick --lmp "$LMP" --out "$OUT" --load 900 > "$OUT/other.txt" 2>&1
-check "a folder of another load is refused" "[ $? = 2 ] && grep -q 'holds runs made with load=700' '$OUT/other.txt'"
+check "a folder of another load is refused" "[ $? = 2 ] && grep -q 'holds runs made with load=556' '$OUT/other.txt'"
 # the load sweep of issue 20 (--anchor): two loads, unconfined and confined each, then tools/load_anchor.py
 "$ROOT/tools/reproduce_study.sh" --quick --anchor --lmp "$LMP" --out "$OUT" > "$OUT/anchor.txt" 2>&1
 check "the sweep runs (see $OUT/anchor.txt)" "[ $? = 0 ] && grep -q 'reproduce_study: 4 runs' '$OUT/anchor.txt'"
