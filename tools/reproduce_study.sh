@@ -6,7 +6,7 @@
 #                            [--cyclic-scenes "unconfined confined"] [--cyclic-every 100] [--only PATTERN]
 #                            [--post-only] [--quick] [--lmp PATH (no set-up: that lmp)]
 #                            [--load 556] [--seeds-203 "1 2 3 4 5"] [--seeds-254 "1 2 3"]
-#                            [--anchor [--anchor-loads "400 500 600 700 850 1000"]]
+#                            [--anchor [--anchor-loads "400 500 600 700 850 1000"]] [--sensitivity]
 # Static runs (DIR): confined and unconfined x 203.3 mm (random structures --seeds-203) and
 # 254 mm (--seeds-254), --time s of loading (the equivalent static loading time of seed
 # Fig. 7) under --load N/m (default 556: the load anchored on the seed's three times by
@@ -16,6 +16,8 @@
 # --anchor: instead, the load sweep of issue 20 (DIR/anchor): the 203.3 mm sample 1,
 # unconfined to --time s (or 20 mm) and confined to 100 s at each of --anchor-loads, then
 # tools/load_anchor.py (the load meeting the seed's three times; docs/results.md).
+# --sensitivity: after the static runs, the one-at-a-time sensitivity on the 203.3 mm
+# structures 1-3 (tools/sensitivity.py: 96 runs, about 40 CPU hours; DIR/sensitivity).
 # Cyclic runs (DIR/cyclic; beyond the seed): haversine passes, 0.0837 s every 60/53 s, on
 # the 203.3 mm sample 1, for --cyclic-passes passes, each with a static twin over the same
 # equivalent loading time at the same density scaling and gravity. Cyclic loading needs a density
@@ -35,7 +37,7 @@ ROOT=$(pwd)
 PY=/usr/bin/python3
 OUT=study MSCALE=1e4 JOBS=2 LOADING=static TIME=600 QUICK=0 EVERY=2000 FRAMES=12
 CPASSES=40 CMSCALE=100 CEVERY=100 CSCENES="unconfined confined" ONLY="*" POST=0 LMP=""
-LOAD=556 SEEDS203="1 2 3 4 5" SEEDS254="1 2 3" ANCHOR=0 ALOADS="400 500 600 700 850 1000"
+LOAD=556 SEEDS203="1 2 3 4 5" SEEDS254="1 2 3" ANCHOR=0 ALOADS="400 500 600 700 850 1000" SENS=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) OUT=$2; shift 2 ;;
@@ -56,6 +58,7 @@ while [ $# -gt 0 ]; do
     --seeds-254) SEEDS254=$2; shift 2 ;;
     --anchor) ANCHOR=1; shift ;;
     --anchor-loads) ALOADS=$2; shift 2 ;;
+    --sensitivity) SENS=1; shift ;;
     *) echo "reproduce_study.sh: unknown option $1 (see the header of $0)" >&2; exit 2 ;;
   esac
 done
@@ -182,5 +185,11 @@ for f in "$OUT"/*.rut.dat "$OUT"/cyclic/*.rut.dat; do
   fi
 done
 ls "$OUT"/*.rut.dat > /dev/null 2>&1 && $PY tools/study_tables.py "$OUT" --mscale "$MSCALE"
+if [ $SENS = 1 ]; then
+  sargs=(--seeds "1 2 3")    # --quick: one parameter, one level, the one small sample (plumbing)
+  [ $QUICK = 1 ] && sargs=(--seeds 1 --width 60x25 --params strength --levels 1.2)
+  $PY tools/sensitivity.py --study "$OUT" "${sargs[@]}" --jobs "$JOBS" --lmp "$LMP" \
+    $([ $POST = 1 ] && echo --post-only)
+fi
 ls "$OUT"/cyclic/*.rut.dat > /dev/null 2>&1 && $PY tools/study_tables.py "$OUT/cyclic" --mscale "$CMSCALE"
 exit 0

@@ -83,13 +83,14 @@ def command(a, st, scene, seed, param, level, prefix, pfile):
         v["params"] = pfile
     if scene == "unconfined":
         v["stop_rut"] = "0.02"
-    return asphalt_io.deck_command(a.lmp, scene, os.path.join(a.study, f"sample_203_s{seed}.data"), prefix, v)
+    return asphalt_io.deck_command(a.lmp, scene, os.path.join(a.study, f"sample_{a.width}_s{seed}.data"), prefix, v)
 
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--study", required=True)
     p.add_argument("--seeds", default="1 2 3")
+    p.add_argument("--width", default="203", help="the sample name's width (203: SCENE_203_sSEED_static)")
     p.add_argument("--params", default=",".join(PARAMS))
     p.add_argument("--levels", default="0.8,1.2")
     p.add_argument("--scenes", default="unconfined,confined")
@@ -114,11 +115,11 @@ def main(argv=None):
     out = os.path.abspath(a.out or os.path.join(a.study, "sensitivity"))
     os.makedirs(os.path.join(out, "params"), exist_ok=True)
     for seed in seeds:
-        if not os.path.exists(os.path.join(a.study, f"sample_203_s{seed}.data")):
-            raise asphalt_io.InputError(f"{a.study}: no sample_203_s{seed}.data (run tools/reproduce_study.sh "
+        if not os.path.exists(os.path.join(a.study, f"sample_{a.width}_s{seed}.data")):
+            raise asphalt_io.InputError(f"{a.study}: no sample_{a.width}_s{seed}.data (run tools/reproduce_study.sh "
                                         f"--seeds-203 with seed {seed} first)")
 
-    base = {(s, seed): os.path.join(a.study, f"{s}_203_s{seed}_static") for s in scenes for seed in seeds}
+    base = {(s, seed): os.path.join(a.study, f"{s}_{a.width}_s{seed}_static") for s in scenes for seed in seeds}
     todo, cost = [], {}
     for (s, seed), prefix in base.items():
         if os.path.exists(prefix + ".wall") and asphalt_io.run_done(prefix):
@@ -134,7 +135,7 @@ def main(argv=None):
                     f.write(asphalt_io.scaled_params(asphalt_io.group_factors({x: lv})))
             for s in scenes:
                 for seed in seeds:
-                    prefix = os.path.join(out, f"{s}_203_s{seed}_{x}_{lv:g}")
+                    prefix = os.path.join(out, f"{s}_{a.width}_s{seed}_{x}_{lv:g}")
                     runs[(x, lv, s, seed)] = prefix
                     if not asphalt_io.run_done(prefix):
                         todo.append((command(a, st, s, seed, x, lv, prefix, pfile), s, prefix))

@@ -26,6 +26,9 @@ check "the study's tables" "[ -s '$OUT/study.json' ] && [ -s '$OUT/runs.md' ] &&
 check "the cyclic comparison table" "grep -q 'Cyclic against static loading' '$OUT/cyclic/runs.md'"
 "$ROOT/tools/reproduce_study.sh" --quick --loading both --lmp "$LMP" --out "$OUT" > "$OUT/second.txt" 2>&1
 check "a rerun keeps the finished runs" "grep -q 'reproduce_study: 0 runs' '$OUT/second.txt'"
+"$ROOT/tools/reproduce_study.sh" --quick --sensitivity --lmp "$LMP" --out "$OUT" > "$OUT/sens.txt" 2>&1
+check "the sensitivity runs on the study's structure (see $OUT/sens.txt)" \
+  "[ $? = 0 ] && [ -s '$OUT/sensitivity/tornado.png' ] && grep -q 'confined_60x25_s1_strength_1.2 done' '$OUT/sens.txt'"
 "$ROOT/tools/reproduce_study.sh" --quick --lmp "$LMP" --out "$OUT" --load 900 > "$OUT/other.txt" 2>&1
 check "a folder of another load is refused" "[ $? = 2 ] && grep -q 'holds runs made with load=556' '$OUT/other.txt'"
 # the load sweep of issue 20 (--anchor): two loads, unconfined and confined each, then tools/load_anchor.py
