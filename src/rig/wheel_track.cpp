@@ -756,8 +756,7 @@ void local_outline(const LocalParticles& p, double gy, double band, double lo[2]
   });
 }
 
-void local_outline_profile(const LocalParticles& p, double y0, double y1, double lo[2 * OUTLINE_BINS]) {
-  for (int k = 0; k < 2 * OUTLINE_BINS; ++k) lo[k] = kInf;
+void local_outline_chords(const LocalParticles& p, double y0, double y1, std::vector<double>& out) {
   const double h = (y1 - y0) / OUTLINE_BINS;
   if (!(h > 0.0)) return;
   p.each([&](const double* x, double R) {
@@ -769,10 +768,37 @@ void local_outline_profile(const LocalParticles& p, double y0, double y1, double
       const double dy = std::max(0.0, std::max(b0 - x[1], x[1] - b1));  // centre to the bin
       if (dy >= R) continue;
       const double half = std::sqrt(R * R - dy * dy);
-      lo[2 * k] = std::min(lo[2 * k], x[0] - half);
-      lo[2 * k + 1] = std::min(lo[2 * k + 1], -(x[0] + half));
+      out.insert(out.end(), {(double) k, x[0] - half, x[0] + half});
     }
   });
+}
+
+void outline_profile(const std::vector<double>& chords, double out[2 * OUTLINE_BINS]) {
+  std::vector<std::pair<double, double>> bin[OUTLINE_BINS];
+  double gap = 0.0;  // the widest chord: inside the sample no gap is wider than a particle
+  for (std::size_t m = 0; m + 2 < chords.size(); m += 3) {
+    bin[(int) chords[m]].push_back({chords[m + 1], chords[m + 2]});
+    gap = std::max(gap, chords[m + 2] - chords[m + 1]);
+  }
+  for (int k = 0; k < OUTLINE_BINS; ++k) {
+    out[2 * k] = kInf, out[2 * k + 1] = -kInf;
+    auto& c = bin[k];
+    if (c.empty()) continue;
+    std::sort(c.begin(), c.end());
+    // runs of chords that overlap or lie within the gap; the one with the most chords
+    std::size_t best = 0, first = 0;
+    double hi = c[0].second, best_lo = c[0].first, best_hi = c[0].second, lo = c[0].first;
+    for (std::size_t m = 1; m <= c.size(); ++m) {
+      if (m < c.size() && c[m].first <= hi + gap) {
+        hi = std::max(hi, c[m].second);
+        continue;
+      }
+      if (m - first > best || (m - first == best && hi - lo > best_hi - best_lo))
+        best = m - first, best_lo = lo, best_hi = hi;
+      if (m < c.size()) first = m, lo = c[m].first, hi = c[m].second;
+    }
+    out[2 * k] = best_lo, out[2 * k + 1] = best_hi;
+  }
 }
 
 void WheelTrack::local_start_overlaps(const LocalParticles& p, double worst[NSURF]) const {

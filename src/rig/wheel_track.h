@@ -110,10 +110,15 @@ void local_wheel_cover(const LocalParticles& p, double wx0, double wx1, double c
 // the outline at the gauge height gy +- band: {leftmost edge, -rightmost edge} (MIN).
 void local_outline(const LocalParticles& p, double gy, double band, double lo[2]);
 // The outline over the sample's height (issue 20: a side that bulges above or below the
-// gauges' band): [y0, y1] in OUTLINE_BINS equal bins, per bin {leftmost edge, -rightmost
-// edge} of the particles reaching into it (MIN; +inf for an empty bin).
+// gauges' band): [y0, y1] in OUTLINE_BINS equal bins.  This rank's part: per particle and
+// bin it reaches into, {bin, x_lo, x_hi} of its chord at the bin's nearer edge, appended
+// to out (the adapter gathers every rank's).
 constexpr int OUTLINE_BINS = 10;
-void local_outline_profile(const LocalParticles& p, double y0, double y1, double lo[2 * OUTLINE_BINS]);
+void local_outline_chords(const LocalParticles& p, double y0, double y1, std::vector<double>& out);
+// The profile from every rank's chords: per bin {left x, right x} of the sample's material
+// there, the largest run of chords that overlap or lie closer than the widest chord (a
+// particle kicked away across the plate is not the sample's side); +-inf for an empty bin.
+void outline_profile(const std::vector<double>& chords, double out[2 * OUTLINE_BINS]);
 // What the adapter measures from the atoms when a measured output is read: the gauges'
 // outline {left x, right x}, then the profile's {left x, right x} per bin (+-inf: none).
 constexpr int NMEASURED = 2 + 2 * OUTLINE_BINS;

@@ -312,21 +312,38 @@ def diagnostics(args, c):
 
 
 def outline_profile(frame, y0, y1, bins=10):
-    """Per bin of [y0, y1], the leftmost and rightmost disk edge reaching into it (the
-    chord at the bin's nearer edge), from a dump frame; None for an empty bin."""
+    """Per bin of [y0, y1], the left and right edge of the sample's material from a dump
+    frame: the chords of the disks reaching into the bin (at its nearer edge), in runs
+    that overlap or lie closer than the widest chord; the run with the most chords (a disk
+    kicked away across the plate is not the side); None for an empty bin."""
     cx, cy, cr = (frame.columns.index(k) for k in ("x", "y", "radius"))
     h = (y1 - y0) / bins
-    out = [[None, None] for _ in range(bins)]
+    chords = [[] for _ in range(bins)]
     for r in frame.rows:
         x, y, R = r[cx], r[cy], r[cr]
         for k in range(bins):
             b0, b1 = y0 + k * h, y0 + (k + 1) * h
             dy = max(0.0, b0 - y, y - b1)
-            if dy >= R:
-                continue
-            half = math.sqrt(R * R - dy * dy)
-            lo, hi = out[k]
-            out[k] = [x - half if lo is None else min(lo, x - half), x + half if hi is None else max(hi, x + half)]
+            if dy < R:
+                half = math.sqrt(R * R - dy * dy)
+                chords[k].append((x - half, x + half))
+    gap = max((b - a for c in chords for a, b in c), default=0.0)
+    out = []
+    for c in chords:
+        if not c:
+            out.append([None, None])
+            continue
+        c.sort()
+        runs, (lo, hi, n) = [], (c[0][0], c[0][1], 1)
+        for a, b in c[1:]:
+            if a <= hi + gap:
+                hi, n = max(hi, b), n + 1
+            else:
+                runs.append((n, hi - lo, lo, hi))
+                lo, hi, n = a, b, 1
+        runs.append((n, hi - lo, lo, hi))
+        best = max(runs, key=lambda t: (t[0], t[1]))
+        out.append([best[2], best[3]])
     return out
 
 

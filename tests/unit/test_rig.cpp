@@ -842,23 +842,37 @@ TEST(WheelTrack, LocalReductions) {
 // movement of the bins since the full load, bins empty then or now left out.
 TEST(WheelTrack, OutlineOverTheHeight) {
   // bins of 1 mm over [0, 0.01]: a disk centred in bin 2, one reaching from bin 6 into 7
-  double xy[3][3] = {{0.001, 0.0025, 0}, {0.05, 0.0062, 0}, {0.02, 0.0095, 0}};
-  double* x[3] = {xy[0], xy[1], xy[2]};
-  const double R[3] = {0.0004, 0.0009, 0.0003};
-  const int mask[3] = {1, 1, 1};
-  const LocalParticles p{3, 2, x, R, mask, 1};
+  // (and into 5), one in bin 9; in bin 6 also two disks side by side to its left, and one
+  // kicked far away (0.2 m): not the sample's side
+  double xy[6][3] = {{0.001, 0.0025, 0}, {0.05, 0.0062, 0}, {0.02, 0.0095, 0},
+                     {0.0485, 0.0065, 0}, {0.0470, 0.0065, 0}, {-0.15, 0.0065, 0}};
+  double* x[6] = {xy[0], xy[1], xy[2], xy[3], xy[4], xy[5]};
+  const double R[6] = {0.0004, 0.0009, 0.0003, 0.0004, 0.0004, 0.0004};
+  const int mask[6] = {1, 1, 1, 1, 1, 1};
+  const LocalParticles p{6, 2, x, R, mask, 1};
+  std::vector<double> chords;
+  local_outline_chords(p, 0.0, 0.01, chords);
+  EXPECT_EQ(chords.size() % 3, 0u);
   double lo[2 * OUTLINE_BINS];
-  local_outline_profile(p, 0.0, 0.01, lo);
+  outline_profile(chords, lo);
   EXPECT_NEAR(lo[2 * 2], 0.001 - 0.0004, 1e-15);                // bin 2 holds the first centre
-  EXPECT_NEAR(-lo[2 * 2 + 1], 0.001 + 0.0004, 1e-15);
+  EXPECT_NEAR(lo[2 * 2 + 1], 0.001 + 0.0004, 1e-15);
   const double dy = 0.007 - 0.0062;                               // the second reaches bin 7 by 0.1 mm
-  EXPECT_NEAR(-lo[2 * 7 + 1], 0.05 + std::sqrt(0.0009 * 0.0009 - dy * dy), 1e-15);
-  EXPECT_NEAR(lo[2 * 5], 0.05 - std::sqrt(0.0009 * 0.0009 - 0.0002 * 0.0002), 1e-15);  // and bin 5 from above
-  EXPECT_NEAR(lo[2 * 6], 0.05 - 0.0009, 1e-15);
+  EXPECT_NEAR(lo[2 * 7 + 1], 0.05 + std::sqrt(0.0009 * 0.0009 - dy * dy), 1e-15);
+  EXPECT_NEAR(lo[2 * 5 + 1], 0.05 + std::sqrt(0.0009 * 0.0009 - 0.0002 * 0.0002), 1e-15);  // and bin 5 from above
+  EXPECT_NEAR(lo[2 * 6], 0.0470 - 0.0004, 1e-15);                  // the run of three; the far one left out
+  EXPECT_NEAR(lo[2 * 6 + 1], 0.05 + 0.0009, 1e-15);
   EXPECT_EQ(lo[2 * 4], kInf);                                      // nobody in bins 0, 1, 4, 8
+  EXPECT_EQ(lo[2 * 4 + 1], -kInf);
   EXPECT_EQ(lo[0], kInf);
   EXPECT_EQ(lo[2 * 8], kInf);
   EXPECT_NEAR(lo[2 * 9], 0.02 - 0.0003, 1e-15);
+  // the chords of two ranks together give the same profile (the adapter gathers them)
+  std::vector<double> a(chords.begin(), chords.begin() + 6), b(chords.begin() + 6, chords.end()), ab = b;
+  ab.insert(ab.end(), a.begin(), a.end());
+  double lo2[2 * OUTLINE_BINS];
+  outline_profile(ab, lo2);
+  for (int k = 0; k < 2 * OUTLINE_BINS; k++) EXPECT_EQ(lo2[k], lo[k]) << k;
 
   WheelTrack r;
   RigGeometry g;
