@@ -141,6 +141,55 @@ def unconfined(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
+def gauges(args, c):
+    """The lateral gauges of the 3D rig (unconfined; computed as in 2D, over every z):
+    gauge_left/right of rut3d.dat against the outline recomputed here from the atoms dump,
+    the outermost sphere edge within the gauge band (y_g = half-way between the plate and
+    the slab's top at set-up, band 2 mm), since the full-load step S.  The same run made
+    twice: the first finds S, the second dumps every S steps so that a frame holds the
+    reference."""
+    work = tempfile.mkdtemp(prefix="asphalt-wheel3d-gauges-")
+    slab = make_slab(args, work)
+    _, log = run_demo(args, work, 1, slab, "probe", scene="unconfined_3d", time="0.02")
+    m = re.search(r"full load: .* at step (\d+) ", log)
+    c.true("the probe run reports its full-load step", m is not None)
+    S = int(m.group(1))
+    s, _ = run_demo(args, work, 1, slab, "g", scene="unconfined_3d", time="0.1", every=str(S),
+                    extra=("-var", "dump", str(S)))
+    frames = {f.step: f for f in asphalt_io.read_dump(os.path.join(work, "g.atoms.dump"))}
+    rig = asphalt_io.read_rig(os.path.join(work, "g.rig3d.dat"), three=True)
+    f0 = frames[0]
+    cx, cy, cr = (f0.columns.index(k) for k in ("x", "y", "radius"))
+    plate = rig[min(rig)]["plate_y"]
+    gy = plate + 0.5 * (max(r[cy] + r[cr] for r in f0.rows) - plate)
+
+    def edges(frame, band=0.002):
+        lo, hi = math.inf, -math.inf
+        for r in frame.rows:
+            dy = max(0.0, abs(r[cy] - gy) - band)
+            if dy < r[cr]:
+                half = math.sqrt(r[cr] ** 2 - dy * dy)
+                lo, hi = min(lo, r[cx] - half), max(hi, r[cx] + half)
+        return lo, hi
+
+    ref = edges(frames[S])
+    worst, compared, moved = 0.0, 0, 0.0
+    for k, step in enumerate(s["step"]):
+        if int(step) <= S or int(step) not in frames:
+            continue
+        lo, hi = edges(frames[int(step)])
+        want = (ref[0] - lo, hi - ref[1])
+        got = (s["lateral_left"][k], s["lateral_right"][k])
+        worst = max(worst, abs(got[0] - want[0]), abs(got[1] - want[1]))
+        moved = max(moved, abs(want[0]), abs(want[1]))
+        compared += 1
+    c.true(f"3D gauges equal the dump's outline in the band (largest difference {worst:.2g} m over {compared} "
+           f"rows; the dump prints 10 digits)", compared >= 5 and worst < 1e-9)
+    c.true(f"the sides move ({1e6 * moved:.2f} um > 0.1 um)", moved > 1e-7)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
 def vtp_piece(path):
     """The Piece of a text VTK PolyData file of tools/dump2vtk.py and its points."""
     import xml.etree.ElementTree as ET
@@ -263,7 +312,7 @@ def free(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
-CASES = {"rolls": rolls, "unconfined": unconfined, "viewers": viewers, "resume": resume, "free": free}
+CASES = {"rolls": rolls, "unconfined": unconfined, "viewers": viewers, "resume": resume, "free": free, "gauges": gauges}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()
