@@ -362,33 +362,28 @@ template <int DIM, int NS> void FixWheelTrack::contacts(bool update_history)
   }
 }
 
-/* The sample's outline at the gauge height: the outermost particle edge within
-   gauge_y -+ band (measured[0] = leftmost x, [1] = rightmost x; +-inf if none); then the
-   same per bin of the outline over the height (2D). */
+/* The sample's outline at the gauge height, gauge_y -+ band (measured[0] = left x, [1] =
+   right x; +-inf if none), then per bin of the outline over the height (2D): the ends of
+   the sample's material there (rig::outline_profile). */
 void FixWheelTrack::measure_gauges(double measured[rig::NMEASURED])
 {
-  double lo[2], glo[2];
+  // an outline needs every chord of its band at once (the sample's largest run of them):
+  // gathered on every rank, on the steps that read the outputs; the profile in 2D only
   const rig::LocalParticles p = particles();
-  rig::local_outline(p, rig.geometry.gauge_y, rig.settings.gauge_band, lo);
-  MPI_Allreduce(lo, glo, 2, MPI_DOUBLE, MPI_MIN, world);
-  measured[0] = glo[0];
-  measured[1] = -glo[1];
-  for (int k = 2; k < rig::NMEASURED; k += 2) {
-    measured[k] = std::numeric_limits<double>::infinity();
-    measured[k + 1] = -std::numeric_limits<double>::infinity();
-  }
-  if (domain->dimension != 2) return;
-  // the profile needs every chord of a bin at once (the sample's largest run of them):
-  // gathered on every rank; 2D only, and only on the steps that read it
   std::vector<double> mine;
-  rig::local_outline_chords(p, rig.profile_y0(), rig.profile_y1(), mine);
+  rig::local_gauge_chords(p, rig.geometry.gauge_y, rig.settings.gauge_band, mine);
+  if (domain->dimension == 2) rig::local_outline_chords(p, rig.profile_y0(), rig.profile_y1(), mine);
   int n = (int) mine.size();
   std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
   MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
   for (int r = 1; r < comm->nprocs; r++) offsets[r] = offsets[r - 1] + counts[r - 1];
   std::vector<double> all((size_t) offsets.back() + counts.back());
   MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
-  rig::outline_profile(all, measured + 2);
+  double out[2 * (rig::OUTLINE_BINS + 1)];
+  rig::outline_profile(all, out);
+  measured[0] = out[2 * rig::GAUGE_BIN];
+  measured[1] = out[2 * rig::GAUGE_BIN + 1];
+  for (int k = 0; k < 2 * rig::OUTLINE_BINS; k++) measured[2 + k] = out[k];
 }
 
 double FixWheelTrack::compute_vector(int n)

@@ -745,14 +745,12 @@ void local_wheel_cover(const LocalParticles& p, double wx0, double wx1, double c
   });
 }
 
-void local_outline(const LocalParticles& p, double gy, double band, double lo[2]) {
-  lo[0] = lo[1] = kInf;
+void local_gauge_chords(const LocalParticles& p, double gy, double band, std::vector<double>& out) {
   p.each([&](const double* x, double R) {
     const double dy = std::max(0.0, std::fabs(x[1] - gy) - band);
     if (dy >= R) return;
     const double half = std::sqrt(R * R - dy * dy);
-    lo[0] = std::min(lo[0], x[0] - half);
-    lo[1] = std::min(lo[1], -(x[0] + half));
+    out.insert(out.end(), {(double) GAUGE_BIN, x[0] - half, x[0] + half});
   });
 }
 
@@ -773,31 +771,37 @@ void local_outline_chords(const LocalParticles& p, double y0, double y1, std::ve
   });
 }
 
-void outline_profile(const std::vector<double>& chords, double out[2 * OUTLINE_BINS]) {
-  std::vector<std::pair<double, double>> bin[OUTLINE_BINS];
+void outline_profile(const std::vector<double>& chords, double out[2 * (OUTLINE_BINS + 1)]) {
+  constexpr int NB = OUTLINE_BINS + 1;
+  std::vector<std::pair<double, double>> bin[NB];
   double gap = 0.0;  // the widest chord: inside the sample no gap is wider than a particle
   for (std::size_t m = 0; m + 2 < chords.size(); m += 3) {
     bin[(int) chords[m]].push_back({chords[m + 1], chords[m + 2]});
     gap = std::max(gap, chords[m + 2] - chords[m + 1]);
   }
-  for (int k = 0; k < OUTLINE_BINS; ++k) {
+  for (int k = 0; k < NB; ++k) {
     out[2 * k] = kInf, out[2 * k + 1] = -kInf;
     auto& c = bin[k];
     if (c.empty()) continue;
     std::sort(c.begin(), c.end());
-    // runs of chords that overlap or lie within the gap; the one with the most chords
-    std::size_t best = 0, first = 0;
-    double hi = c[0].second, best_lo = c[0].first, best_hi = c[0].second, lo = c[0].first;
-    for (std::size_t m = 1; m <= c.size(); ++m) {
-      if (m < c.size() && c[m].first <= hi + gap) {
-        hi = std::max(hi, c[m].second);
-        continue;
-      }
-      if (m - first > best || (m - first == best && hi - lo > best_hi - best_lo))
-        best = m - first, best_lo = lo, best_hi = hi;
-      if (m < c.size()) first = m, lo = c[m].first, hi = c[m].second;
+    // runs of chords that overlap or lie within the gap: {lo, hi, count}
+    std::vector<std::array<double, 3>> runs{{c[0].first, c[0].second, 1.0}};
+    for (std::size_t m = 1; m < c.size(); ++m) {
+      auto& r = runs.back();
+      if (c[m].first <= r[1] + gap)
+        r[1] = std::max(r[1], c[m].second), r[2] += 1.0;
+      else
+        runs.push_back({c[m].first, c[m].second, 1.0});
     }
-    out[2 * k] = best_lo, out[2 * k + 1] = best_hi;
+    // the sample's material: the runs of OUTLINE_MIN_RUN chords or more (a crack may split
+    // it in two), unless there is none (a sparse set of particles: all of them)
+    bool any = false;
+    for (const auto& r : runs) any = any || r[2] >= OUTLINE_MIN_RUN;
+    for (const auto& r : runs)
+      if (!any || r[2] >= OUTLINE_MIN_RUN) {
+        out[2 * k] = std::min(out[2 * k], r[0]);
+        out[2 * k + 1] = std::max(out[2 * k + 1], r[1]);
+      }
   }
 }
 

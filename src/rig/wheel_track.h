@@ -107,18 +107,24 @@ void local_extent(const LocalParticles& p, double lo[6], double& count);
 // clears every particle} (MAX); 3D: the cylinder of radius rw with its axis at z = wz
 void local_wheel_cover(const LocalParticles& p, double wx0, double wx1, double cover[2], double rw = 0.0,
                        double wz = 0.0);
-// the outline at the gauge height gy +- band: {leftmost edge, -rightmost edge} (MIN).
-void local_outline(const LocalParticles& p, double gy, double band, double lo[2]);
+// The lateral gauges' band gy +- band: this rank's chords there, {GAUGE_BIN, x_lo, x_hi}
+// per particle reaching into it (dy = max(0, |y - gy| - band) < R), appended to out.
+void local_gauge_chords(const LocalParticles& p, double gy, double band, std::vector<double>& out);
 // The outline over the sample's height (issue 20: a side that bulges above or below the
 // gauges' band): [y0, y1] in OUTLINE_BINS equal bins.  This rank's part: per particle and
 // bin it reaches into, {bin, x_lo, x_hi} of its chord at the bin's nearer edge, appended
 // to out (the adapter gathers every rank's).
 constexpr int OUTLINE_BINS = 10;
+constexpr int GAUGE_BIN = OUTLINE_BINS;  // the gauges' band, after the profile's bins
 void local_outline_chords(const LocalParticles& p, double y0, double y1, std::vector<double>& out);
-// The profile from every rank's chords: per bin {left x, right x} of the sample's material
-// there, the largest run of chords that overlap or lie closer than the widest chord (a
-// particle kicked away across the plate is not the sample's side); +-inf for an empty bin.
-void outline_profile(const std::vector<double>& chords, double out[2 * OUTLINE_BINS]);
+// The outlines from every rank's chords: per bin (the profile's, then the gauges' band)
+// {left x, right x} of the sample's material there: the outer ends of the runs of chords
+// that overlap or lie closer than the widest chord, leaving out runs of fewer than
+// OUTLINE_MIN_RUN chords when a longer one exists (a particle kicked away across the
+// plate, or flying past a gauge, is not the sample's side; a crack may split the sample
+// into two long runs); +-inf for an empty bin.
+constexpr int OUTLINE_MIN_RUN = 3;
+void outline_profile(const std::vector<double>& chords, double out[2 * (OUTLINE_BINS + 1)]);
 // What the adapter measures from the atoms when a measured output is read: the gauges'
 // outline {left x, right x}, then the profile's {left x, right x} per bin (+-inf: none).
 constexpr int NMEASURED = 2 + 2 * OUTLINE_BINS;

@@ -314,8 +314,9 @@ def diagnostics(args, c):
 def outline_profile(frame, y0, y1, bins=10):
     """Per bin of [y0, y1], the left and right edge of the sample's material from a dump
     frame: the chords of the disks reaching into the bin (at its nearer edge), in runs
-    that overlap or lie closer than the widest chord; the run with the most chords (a disk
-    kicked away across the plate is not the side); None for an empty bin."""
+    that overlap or lie closer than the widest chord; the outer ends of the runs of 3
+    chords or more, if any (a disk kicked away across the plate is not the side); None
+    for an empty bin."""
     cx, cy, cr = (frame.columns.index(k) for k in ("x", "y", "radius"))
     h = (y1 - y0) / bins
     chords = [[] for _ in range(bins)]
@@ -342,8 +343,8 @@ def outline_profile(frame, y0, y1, bins=10):
                 runs.append((n, hi - lo, lo, hi))
                 lo, hi, n = a, b, 1
         runs.append((n, hi - lo, lo, hi))
-        best = max(runs, key=lambda t: (t[0], t[1]))
-        out.append([best[2], best[3]])
+        keep = [r for r in runs if r[0] >= 3] or runs    # runs of 3 chords or more, if any
+        out.append([min(r[2] for r in keep), max(r[3] for r in keep)])
     return out
 
 

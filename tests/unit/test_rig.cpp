@@ -829,12 +829,17 @@ TEST(WheelTrack, LocalReductions) {
   EXPECT_LT(cover[1], 0.032 + 1e-15);
   local_wheel_cover(p, 0.005, 0.0055, cover);  // no centre under it, the first reaches in
   EXPECT_EQ(cover[0], 0.0);
-  double out[2];
-  local_outline(p, 0.0105, 0.0, out);  // chords at y = 0.0105: half = sqrt(R^2 - dy^2)
-  EXPECT_NEAR(out[0], 0.0 - std::sqrt(1e-6 - 0.25e-6), 1e-15);
-  EXPECT_NEAR(-out[1], 0.04 + std::sqrt(2.25e-6 - 0.25e-6), 1e-15);
-  local_outline(p, 0.1, 0.0, out);     // nobody at that height
-  EXPECT_EQ(out[0], kInf);
+  double out[2 * (OUTLINE_BINS + 1)];
+  std::vector<double> chords;
+  local_gauge_chords(p, 0.0105, 0.0, chords);  // chords at y = 0.0105: half = sqrt(R^2 - dy^2)
+  outline_profile(chords, out);
+  EXPECT_EQ(chords.size(), 6u);                // the first and the fourth reach that height
+  EXPECT_NEAR(out[2 * GAUGE_BIN], 0.0 - std::sqrt(1e-6 - 0.25e-6), 1e-15);
+  EXPECT_NEAR(out[2 * GAUGE_BIN + 1], 0.04 + std::sqrt(2.25e-6 - 0.25e-6), 1e-15);
+  chords.clear();
+  local_gauge_chords(p, 0.1, 0.0, chords);     // nobody at that height
+  outline_profile(chords, out);
+  EXPECT_EQ(out[2 * GAUGE_BIN], kInf);
 }
 
 // The outline over the height: each bin sees the particles that reach into it, by the
@@ -853,7 +858,7 @@ TEST(WheelTrack, OutlineOverTheHeight) {
   std::vector<double> chords;
   local_outline_chords(p, 0.0, 0.01, chords);
   EXPECT_EQ(chords.size() % 3, 0u);
-  double lo[2 * OUTLINE_BINS];
+  double lo[2 * (OUTLINE_BINS + 1)];
   outline_profile(chords, lo);
   EXPECT_NEAR(lo[2 * 2], 0.001 - 0.0004, 1e-15);                // bin 2 holds the first centre
   EXPECT_NEAR(lo[2 * 2 + 1], 0.001 + 0.0004, 1e-15);
@@ -867,12 +872,24 @@ TEST(WheelTrack, OutlineOverTheHeight) {
   EXPECT_EQ(lo[0], kInf);
   EXPECT_EQ(lo[2 * 8], kInf);
   EXPECT_NEAR(lo[2 * 9], 0.02 - 0.0003, 1e-15);
+  // a crack splits a band into two long runs: both are the sample (their outer ends); a
+  // lone chord far out is not
+  {
+    std::vector<double> c2;
+    for (int m = 0; m < 4; m++) c2.insert(c2.end(), {3.0, 0.001 * m, 0.001 * m + 0.0012});      // 0 .. 4.2 mm
+    for (int m = 0; m < 4; m++) c2.insert(c2.end(), {3.0, 0.02 + 0.001 * m, 0.0212 + 0.001 * m});  // 20 .. 24.2 mm
+    c2.insert(c2.end(), {3.0, 0.3, 0.3005});
+    double o2[2 * (OUTLINE_BINS + 1)];
+    outline_profile(c2, o2);
+    EXPECT_DOUBLE_EQ(o2[2 * 3], 0.0);
+    EXPECT_DOUBLE_EQ(o2[2 * 3 + 1], 0.0242);
+  }
   // the chords of two ranks together give the same profile (the adapter gathers them)
   std::vector<double> a(chords.begin(), chords.begin() + 6), b(chords.begin() + 6, chords.end()), ab = b;
   ab.insert(ab.end(), a.begin(), a.end());
-  double lo2[2 * OUTLINE_BINS];
+  double lo2[2 * (OUTLINE_BINS + 1)];
   outline_profile(ab, lo2);
-  for (int k = 0; k < 2 * OUTLINE_BINS; k++) EXPECT_EQ(lo2[k], lo[k]) << k;
+  for (int k = 0; k < 2 * (OUTLINE_BINS + 1); k++) EXPECT_EQ(lo2[k], lo[k]) << k;
 
   WheelTrack r;
   RigGeometry g;
