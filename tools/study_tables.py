@@ -77,7 +77,9 @@ def flow(t, y):
         return {"rate": None, "francken": None}
     rate = None if r["rate"]["at_edge"] else r["rate"]["flow_number"]
     fr = r["francken"]["flow_number"]
-    fr = None if (fr is None or not math.isfinite(fr) or fr > t[-1]) else fr
+    # (an inflection past the record, or at its very start, where a fit to a stray jump
+    # puts it, is not the onset of a tertiary stage)
+    fr = None if (fr is None or not math.isfinite(fr) or fr > t[-1] or fr < 0.01 * t[-1]) else fr
     return {"rate": rate, "francken": fr}
 
 
