@@ -372,7 +372,8 @@ void FixWheelTrack::measure_gauges(double measured[rig::NMEASURED])
   const rig::LocalParticles p = particles();
   std::vector<double> mine;
   rig::local_gauge_chords(p, rig.geometry.gauge_y, rig.settings.gauge_band, mine);
-  if (domain->dimension == 2) rig::local_outline_chords(p, rig.profile_y0(), rig.profile_y1(), mine);
+  // (the rig's dimension: a section on a slice of spheres is the 2D rig)
+  if (rig.dim() == 2) rig::local_outline_chords(p, rig.profile_y0(), rig.profile_y1(), mine);
   int n = (int) mine.size();
   std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
   MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
@@ -380,7 +381,7 @@ void FixWheelTrack::measure_gauges(double measured[rig::NMEASURED])
   std::vector<double> all((size_t) offsets.back() + counts.back());
   MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
   double out[2 * (rig::OUTLINE_BINS + 1)];
-  rig::outline_profile(all, out);
+  rig::outline_profile(all, 0.5 * (rig.geometry.sample_xlo + rig.geometry.sample_xhi), out);
   measured[0] = out[2 * rig::GAUGE_BIN];
   measured[1] = out[2 * rig::GAUGE_BIN + 1];
   for (int k = 0; k < 2 * rig::OUTLINE_BINS; k++) measured[2 + k] = out[k];

@@ -657,7 +657,9 @@ bool WheelTrack::unpack(const double* list) {
   const int size = settings.dim == 3 ? RESTART_SIZE_3D : RESTART_SIZE;
   const int got = (int) list[1];
   const bool before_spin = settings.dim == 3 && got == RESTART_SIZE_3D_V3;
-  const bool before_profile = version == 3;
+  // version 3 records have no profile, except those of a few development builds,
+  // which wrote it at the end under version 3: read by their size
+  const bool before_profile = version == 3 && got != size;
   if (before_profile ? got != (settings.dim == 3 ? RESTART_SIZE_3D_V4 : RESTART_SIZE_2D_V3) && !before_spin
                      : got != size)
     throw KeywordError("Fix wheel/track: corrupt restart data (" + std::to_string((int) list[1]) + " values, " +
@@ -771,38 +773,41 @@ void local_outline_chords(const LocalParticles& p, double y0, double y1, std::ve
   });
 }
 
-void outline_profile(const std::vector<double>& chords, double out[2 * (OUTLINE_BINS + 1)]) {
+namespace {
+// The outer end (left: min, right: max) of the runs of chords c (sorted by their left end)
+// that hold OUTLINE_MIN_RUN chords or more, or of all of them if none does.
+double outer_end(const std::vector<std::pair<double, double>>& c, double gap, bool left) {
+  std::vector<std::array<double, 3>> runs;  // {lo, hi, count}
+  for (const auto& ch : c) {
+    if (!runs.empty() && ch.first <= runs.back()[1] + gap)
+      runs.back()[1] = std::max(runs.back()[1], ch.second), runs.back()[2] += 1.0;
+    else
+      runs.push_back({ch.first, ch.second, 1.0});
+  }
+  bool any = false;
+  for (const auto& r : runs) any = any || r[2] >= OUTLINE_MIN_RUN;
+  double e = left ? kInf : -kInf;
+  for (const auto& r : runs)
+    if (!any || r[2] >= OUTLINE_MIN_RUN) e = left ? std::min(e, r[0]) : std::max(e, r[1]);
+  return e;
+}
+}  // namespace
+
+void outline_profile(const std::vector<double>& chords, double xc, double out[2 * (OUTLINE_BINS + 1)]) {
   constexpr int NB = OUTLINE_BINS + 1;
-  std::vector<std::pair<double, double>> bin[NB];
+  std::vector<std::pair<double, double>> side[NB][2];  // per bin: the chords left and right of xc
   double gap = 0.0;  // the widest chord: inside the sample no gap is wider than a particle
   for (std::size_t m = 0; m + 2 < chords.size(); m += 3) {
-    bin[(int) chords[m]].push_back({chords[m + 1], chords[m + 2]});
-    gap = std::max(gap, chords[m + 2] - chords[m + 1]);
+    const double lo = chords[m + 1], hi = chords[m + 2];
+    side[(int) chords[m]][0.5 * (lo + hi) < xc ? 0 : 1].push_back({lo, hi});
+    gap = std::max(gap, hi - lo);
   }
-  for (int k = 0; k < NB; ++k) {
-    out[2 * k] = kInf, out[2 * k + 1] = -kInf;
-    auto& c = bin[k];
-    if (c.empty()) continue;
-    std::sort(c.begin(), c.end());
-    // runs of chords that overlap or lie within the gap: {lo, hi, count}
-    std::vector<std::array<double, 3>> runs{{c[0].first, c[0].second, 1.0}};
-    for (std::size_t m = 1; m < c.size(); ++m) {
-      auto& r = runs.back();
-      if (c[m].first <= r[1] + gap)
-        r[1] = std::max(r[1], c[m].second), r[2] += 1.0;
-      else
-        runs.push_back({c[m].first, c[m].second, 1.0});
+  for (int k = 0; k < NB; ++k)
+    for (int s = 0; s < 2; ++s) {
+      auto& c = side[k][s];
+      std::sort(c.begin(), c.end());
+      out[2 * k + s] = c.empty() ? (s == 0 ? kInf : -kInf) : outer_end(c, gap, s == 0);
     }
-    // the sample's material: the runs of OUTLINE_MIN_RUN chords or more (a crack may split
-    // it in two), unless there is none (a sparse set of particles: all of them)
-    bool any = false;
-    for (const auto& r : runs) any = any || r[2] >= OUTLINE_MIN_RUN;
-    for (const auto& r : runs)
-      if (!any || r[2] >= OUTLINE_MIN_RUN) {
-        out[2 * k] = std::min(out[2 * k], r[0]);
-        out[2 * k + 1] = std::max(out[2 * k + 1], r[1]);
-      }
-  }
 }
 
 void WheelTrack::local_start_overlaps(const LocalParticles& p, double worst[NSURF]) const {

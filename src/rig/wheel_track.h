@@ -118,13 +118,15 @@ constexpr int OUTLINE_BINS = 10;
 constexpr int GAUGE_BIN = OUTLINE_BINS;  // the gauges' band, after the profile's bins
 void local_outline_chords(const LocalParticles& p, double y0, double y1, std::vector<double>& out);
 // The outlines from every rank's chords: per bin (the profile's, then the gauges' band)
-// {left x, right x} of the sample's material there: the outer ends of the runs of chords
-// that overlap or lie closer than the widest chord, leaving out runs of fewer than
-// OUTLINE_MIN_RUN chords when a longer one exists (a particle kicked away across the
-// plate, or flying past a gauge, is not the sample's side; a crack may split the sample
-// into two long runs); +-inf for an empty bin.
+// {left x, right x} of the sample's material there.  Each side from the chords whose
+// middle is on its side of xc (the sample's centre at set-up): the outer end of its runs
+// of chords that overlap or lie closer than the widest chord (of all bins), leaving out
+// runs of fewer than OUTLINE_MIN_RUN chords when a longer one exists on that side (a
+// particle kicked away across the plate, or flying past a gauge, is not the sample's
+// side; a crack may split the sample into long runs; a side of a sparse bin keeps its
+// chords); +-inf for an empty side.
 constexpr int OUTLINE_MIN_RUN = 3;
-void outline_profile(const std::vector<double>& chords, double out[2 * (OUTLINE_BINS + 1)]);
+void outline_profile(const std::vector<double>& chords, double xc, double out[2 * (OUTLINE_BINS + 1)]);
 // What the adapter measures from the atoms when a measured output is read: the gauges'
 // outline {left x, right x}, then the profile's {left x, right x} per bin (+-inf: none).
 constexpr int NMEASURED = 2 + 2 * OUTLINE_BINS;

@@ -311,43 +311,6 @@ def diagnostics(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
-def outline_profile(frame, y0, y1, bins=10):
-    """Per bin of [y0, y1], the left and right edge of the sample's material from a dump
-    frame: the chords of the disks reaching into the bin (at its nearer edge), in runs
-    that overlap or lie closer than the widest chord; the outer ends of the runs of 3
-    chords or more, if any (a disk kicked away across the plate is not the side); None
-    for an empty bin."""
-    cx, cy, cr = (frame.columns.index(k) for k in ("x", "y", "radius"))
-    h = (y1 - y0) / bins
-    chords = [[] for _ in range(bins)]
-    for r in frame.rows:
-        x, y, R = r[cx], r[cy], r[cr]
-        for k in range(bins):
-            b0, b1 = y0 + k * h, y0 + (k + 1) * h
-            dy = max(0.0, b0 - y, y - b1)
-            if dy < R:
-                half = math.sqrt(R * R - dy * dy)
-                chords[k].append((x - half, x + half))
-    gap = max((b - a for c in chords for a, b in c), default=0.0)
-    out = []
-    for c in chords:
-        if not c:
-            out.append([None, None])
-            continue
-        c.sort()
-        runs, (lo, hi, n) = [], (c[0][0], c[0][1], 1)
-        for a, b in c[1:]:
-            if a <= hi + gap:
-                hi, n = max(hi, b), n + 1
-            else:
-                runs.append((n, hi - lo, lo, hi))
-                lo, hi, n = a, b, 1
-        runs.append((n, hi - lo, lo, hi))
-        keep = [r for r in runs if r[0] >= 3] or runs    # runs of 3 chords or more, if any
-        out.append([min(r[2] for r in keep), max(r[3] for r in keep)])
-    return out
-
-
 def outline(args, c):
     """fix wheel/track's bulge outputs (the lateral deformation over the sample's height,
     issue 20) against the same measurement made here from the atoms dump: the first run
@@ -372,12 +335,23 @@ def outline(args, c):
         f0 = frames[0]
         cy, cr = f0.columns.index("y"), f0.columns.index("radius")
         y1 = max(r[cy] + r[cr] for r in f0.rows)
-        ref = outline_profile(frames[S], y0, y1)
-        worst, compared, largest = 0.0, 0, 0.0
+        # the bins, then the gauges' band (its chords count for the gap): half-way, 2 mm
+        h = (y1 - y0) / 10
+        bands = [(y0 + k * h, y0 + (k + 1) * h, 0.0) for k in range(10)]
+        gy = y0 + 0.5 * (y1 - y0)
+        bands.append((gy, gy, 0.002))
+        cx = f0.columns.index("x")
+        xc = 0.5 * (min(r[cx] - r[cr] for r in f0.rows) + max(r[cx] + r[cr] for r in f0.rows))
+        profile = lambda frame: lmptest.outline_edges(frame, bands, xc)    # noqa: E731
+        ref = profile(frames[S])
+        worst, compared, largest, gauge_worst = 0.0, 0, 0.0, 0.0
         for k, step in enumerate(rows["step"]):
             if int(step) <= S or int(step) not in frames:
                 continue
-            now = outline_profile(frames[int(step)], y0, y1)
+            now = profile(frames[int(step)])
+            # the gauges: the band's outline since the full load (lateral_left/right)
+            gauge_worst = max(gauge_worst, abs(rows["lateral_left"][k] - (ref[10][0] - now[10][0])),
+                              abs(rows["lateral_right"][k] - (now[10][1] - ref[10][1])))
             for side, name in ((0, "left"), (1, "right")):
                 moves = [(ref[b][0] - now[b][0]) if side == 0 else (now[b][1] - ref[b][1])
                          for b in range(10) if ref[b][side] is not None and now[b][side] is not None]
@@ -390,6 +364,8 @@ def outline(args, c):
                f"(largest difference {worst:.2g} m over {compared} rows; the dump prints 10 digits)",
                compared >= 5 and worst < 1e-9)
         c.true(f"{np} rank(s): a side moves out (largest bulge {1e3 * largest:.3f} mm > 0.01 mm)", largest > 1e-5)
+        c.true(f"{np} rank(s): the gauges equal the dump's outline in their band by the same rule (largest "
+               f"difference {gauge_worst:.2g} m)", compared >= 5 and gauge_worst < 1e-9)
     if not args.keep:
         shutil.rmtree(work, ignore_errors=True)
 

@@ -143,9 +143,10 @@ def unconfined(args, c):
 
 def gauges(args, c):
     """The lateral gauges of the 3D rig (unconfined; computed as in 2D, over every z):
-    gauge_left/right of rut3d.dat against the outline recomputed here from the atoms dump,
-    the outermost sphere edge within the gauge band (y_g = half-way between the plate and
-    the slab's top at set-up, band 2 mm), since the full-load step S.  The same run made
+    gauge_left/right of rut3d.dat against the outline recomputed here from the atoms dump
+    by the rig's rule (lmptest.outline_edges: the runs of chords in the gauge band, y_g
+    half-way between the plate and the slab's top at set-up, band 2 mm), since the
+    full-load step S.  The same run made
     twice: the first finds S, the second dumps every S steps so that a frame holds the
     reference."""
     work = tempfile.mkdtemp(prefix="asphalt-wheel3d-gauges-")
@@ -163,14 +164,10 @@ def gauges(args, c):
     plate = rig[min(rig)]["plate_y"]
     gy = plate + 0.5 * (max(r[cy] + r[cr] for r in f0.rows) - plate)
 
-    def edges(frame, band=0.002):
-        lo, hi = math.inf, -math.inf
-        for r in frame.rows:
-            dy = max(0.0, abs(r[cy] - gy) - band)
-            if dy < r[cr]:
-                half = math.sqrt(r[cr] ** 2 - dy * dy)
-                lo, hi = min(lo, r[cx] - half), max(hi, r[cx] + half)
-        return lo, hi
+    xc = 0.5 * (min(r[cx] - r[cr] for r in f0.rows) + max(r[cx] + r[cr] for r in f0.rows))
+
+    def edges(frame):    # the rig's rule (lmptest.outline_edges), the band only in 3D
+        return lmptest.outline_edges(frame, [(gy, gy, 0.002)], xc)[0]
 
     ref = edges(frames[S])
     worst, compared, moved = 0.0, 0, 0.0

@@ -114,3 +114,38 @@ class Checker:
             print("FAIL:", f)
         print(f"{self.name}: {self.count - len(self.failures)} passed, {len(self.failures)} failed")
         sys.exit(1 if self.failures else 0)
+
+
+def outline_edges(frame, bands, xc):
+    """fix wheel/track's outlines recomputed from a dump frame (id type radius x y ...):
+    for each band (y_lo, y_hi, dilate), the chords x +- sqrt(R^2 - dy^2) of the particles
+    with dy = max(0, y_lo - dilate - y, y - y_hi - dilate) < R; each side from the chords
+    whose middle is on its side of xc, the outer end of its runs (chords that overlap or
+    lie closer than the widest chord of all bands) of 3 chords or more, or of all if none;
+    [left, right] per band, None for an empty side (rig::outline_profile)."""
+    import math
+    cx, cy, cr = (frame.columns.index(k) for k in ("x", "y", "radius"))
+    chords = []
+    for y0, y1, dil in bands:
+        c = []
+        for r in frame.rows:
+            x, y, R = r[cx], r[cy], r[cr]
+            dy = max(0.0, y0 - dil - y, y - y1 - dil)
+            if dy < R:
+                h = math.sqrt(R * R - dy * dy)
+                c.append((x - h, x + h))
+        chords.append(c)
+    gap = max((b - a for c in chords for a, b in c), default=0.0)
+
+    def end(c, left):
+        runs = []
+        for a, b in sorted(c):
+            if runs and a <= runs[-1][1] + gap:
+                runs[-1] = [runs[-1][0], max(runs[-1][1], b), runs[-1][2] + 1]
+            else:
+                runs.append([a, b, 1])
+        keep = [r for r in runs if r[2] >= 3] or runs
+        return (min(r[0] for r in keep) if left else max(r[1] for r in keep)) if keep else None
+
+    return [[end([ch for ch in c if 0.5 * (ch[0] + ch[1]) < xc], True),
+             end([ch for ch in c if 0.5 * (ch[0] + ch[1]) >= xc], False)] for c in chords]

@@ -772,6 +772,13 @@ TEST(WheelTrack, RestartRecordRoundTrip) {
   EXPECT_TRUE(o.unpack(before.data()));
   EXPECT_FALSE(o.profile_restored);
   EXPECT_DOUBLE_EQ(o.gauge_ref[1], b.gauge_ref[1]);
+  // a version-3 record that already holds the profile (47 values: a few builds wrote so)
+  std::vector<double> v3 = rec;
+  v3[0] = 3.0;
+  WheelTrack w3;
+  EXPECT_TRUE(w3.unpack(v3.data()));
+  EXPECT_TRUE(w3.profile_restored);
+  EXPECT_EQ(w3.pack(), rec);
   EXPECT_EQ(o.output(BULGE_LEFT, ref), 0.0);
   const double none[NMEASURED] = {};
   for (int n = 0; n < NOUT; n++) EXPECT_DOUBLE_EQ(b.output(n, none), a.output(n, none)) << output_names()[n].name;
@@ -832,13 +839,13 @@ TEST(WheelTrack, LocalReductions) {
   double out[2 * (OUTLINE_BINS + 1)];
   std::vector<double> chords;
   local_gauge_chords(p, 0.0105, 0.0, chords);  // chords at y = 0.0105: half = sqrt(R^2 - dy^2)
-  outline_profile(chords, out);
+  outline_profile(chords, 0.02, out);          // (the sample's centre between them)
   EXPECT_EQ(chords.size(), 6u);                // the first and the fourth reach that height
   EXPECT_NEAR(out[2 * GAUGE_BIN], 0.0 - std::sqrt(1e-6 - 0.25e-6), 1e-15);
   EXPECT_NEAR(out[2 * GAUGE_BIN + 1], 0.04 + std::sqrt(2.25e-6 - 0.25e-6), 1e-15);
   chords.clear();
   local_gauge_chords(p, 0.1, 0.0, chords);     // nobody at that height
-  outline_profile(chords, out);
+  outline_profile(chords, 0.02, out);
   EXPECT_EQ(out[2 * GAUGE_BIN], kInf);
 }
 
@@ -846,32 +853,37 @@ TEST(WheelTrack, LocalReductions) {
 // chord at the bin's nearest edge; the bulge outputs are the largest and the mean outward
 // movement of the bins since the full load, bins empty then or now left out.
 TEST(WheelTrack, OutlineOverTheHeight) {
-  // bins of 1 mm over [0, 0.01]: a disk centred in bin 2, one reaching from bin 6 into 7
-  // (and into 5), one in bin 9; in bin 6 also two disks side by side to its left, and one
-  // kicked far away (0.2 m): not the sample's side
-  double xy[6][3] = {{0.001, 0.0025, 0}, {0.05, 0.0062, 0}, {0.02, 0.0095, 0},
-                     {0.0485, 0.0065, 0}, {0.0470, 0.0065, 0}, {-0.15, 0.0065, 0}};
-  double* x[6] = {xy[0], xy[1], xy[2], xy[3], xy[4], xy[5]};
-  const double R[6] = {0.0004, 0.0009, 0.0003, 0.0004, 0.0004, 0.0004};
-  const int mask[6] = {1, 1, 1, 1, 1, 1};
-  const LocalParticles p{6, 2, x, R, mask, 1};
+  // bins of 1 mm over [0, 0.01], the sample's centre at x = 0.025: a disk centred in bin
+  // 2 (left of the centre), one reaching from bin 6 into 7 (and into 5), one in bin 9; in
+  // bin 6 also two disks to its left (a run of three right of the centre), three touching
+  // ones left of the centre, and one kicked far away to the left: not the sample's side
+  double xy[9][3] = {{0.001, 0.0025, 0}, {0.05, 0.0062, 0},  {0.02, 0.0095, 0},
+                     {0.0485, 0.0065, 0}, {0.0470, 0.0065, 0}, {-0.15, 0.0065, 0},
+                     {0.0, 0.0065, 0},    {0.0008, 0.0065, 0}, {0.0016, 0.0065, 0}};
+  double* x[9];
+  for (int k = 0; k < 9; k++) x[k] = xy[k];
+  const double R[9] = {0.0004, 0.0009, 0.0003, 0.0004, 0.0004, 0.0004, 0.0004, 0.0004, 0.0004};
+  const int mask[9] = {1, 1, 1, 1, 1, 1, 1, 1, 1};
+  const LocalParticles p{9, 2, x, R, mask, 1};
   std::vector<double> chords;
   local_outline_chords(p, 0.0, 0.01, chords);
   EXPECT_EQ(chords.size() % 3, 0u);
   double lo[2 * (OUTLINE_BINS + 1)];
-  outline_profile(chords, lo);
+  outline_profile(chords, 0.025, lo);
   EXPECT_NEAR(lo[2 * 2], 0.001 - 0.0004, 1e-15);                // bin 2 holds the first centre
-  EXPECT_NEAR(lo[2 * 2 + 1], 0.001 + 0.0004, 1e-15);
+  EXPECT_EQ(lo[2 * 2 + 1], -kInf);                               // and nothing right of the centre
   const double dy = 0.007 - 0.0062;                               // the second reaches bin 7 by 0.1 mm
   EXPECT_NEAR(lo[2 * 7 + 1], 0.05 + std::sqrt(0.0009 * 0.0009 - dy * dy), 1e-15);
   EXPECT_NEAR(lo[2 * 5 + 1], 0.05 + std::sqrt(0.0009 * 0.0009 - 0.0002 * 0.0002), 1e-15);  // and bin 5 from above
-  EXPECT_NEAR(lo[2 * 6], 0.0470 - 0.0004, 1e-15);                  // the run of three; the far one left out
-  EXPECT_NEAR(lo[2 * 6 + 1], 0.05 + 0.0009, 1e-15);
+  EXPECT_NEAR(lo[2 * 6], 0.0 - 0.0004, 1e-15);                     // the left run of three; the far one left out
+  EXPECT_NEAR(lo[2 * 6 + 1], 0.05 + 0.0009, 1e-15);                // the right run of three
   EXPECT_EQ(lo[2 * 4], kInf);                                      // nobody in bins 0, 1, 4, 8
   EXPECT_EQ(lo[2 * 4 + 1], -kInf);
   EXPECT_EQ(lo[0], kInf);
   EXPECT_EQ(lo[2 * 8], kInf);
   EXPECT_NEAR(lo[2 * 9], 0.02 - 0.0003, 1e-15);
+  // bin 9's one disk is left of the centre: it gives the left edge only
+  EXPECT_EQ(lo[2 * 9 + 1], -kInf);
   // a crack splits a band into two long runs: both are the sample (their outer ends); a
   // lone chord far out is not
   {
@@ -880,7 +892,8 @@ TEST(WheelTrack, OutlineOverTheHeight) {
     for (int m = 0; m < 4; m++) c2.insert(c2.end(), {3.0, 0.02 + 0.001 * m, 0.0212 + 0.001 * m});  // 20 .. 24.2 mm
     c2.insert(c2.end(), {3.0, 0.3, 0.3005});
     double o2[2 * (OUTLINE_BINS + 1)];
-    outline_profile(c2, o2);
+    c2.insert(c2.end(), {3.0, -0.3, -0.2995});
+    outline_profile(c2, 0.012, o2);
     EXPECT_DOUBLE_EQ(o2[2 * 3], 0.0);
     EXPECT_DOUBLE_EQ(o2[2 * 3 + 1], 0.0242);
   }
@@ -888,7 +901,7 @@ TEST(WheelTrack, OutlineOverTheHeight) {
   std::vector<double> a(chords.begin(), chords.begin() + 6), b(chords.begin() + 6, chords.end()), ab = b;
   ab.insert(ab.end(), a.begin(), a.end());
   double lo2[2 * (OUTLINE_BINS + 1)];
-  outline_profile(ab, lo2);
+  outline_profile(ab, 0.025, lo2);
   for (int k = 0; k < 2 * (OUTLINE_BINS + 1); k++) EXPECT_EQ(lo2[k], lo[k]) << k;
 
   WheelTrack r;
