@@ -78,6 +78,22 @@ check("the table and the tornado plot are written",
       os.path.getsize(os.path.join(out, "sensitivity.md")) > 0 and os.path.getsize(os.path.join(out, "tornado.png")) > 0)
 check("the scaled parameter files are kept",
       "x 0.8" in open(os.path.join(out, "params", "strength_0.8.vepd")).read())
+# a censored base run: the effect is an upper bound ('<'); both censored: unknown
+study2 = tempfile.mkdtemp(prefix="asphalt-sens2-")
+out2 = os.path.join(study2, "sensitivity")
+os.makedirs(out2)
+with open(os.path.join(study2, "settings.txt"), "w") as f:
+    f.write("load=700 mscale=1e4 time=600\n")
+open(os.path.join(study2, "sample_203_s1.data"), "w").close()
+run(os.path.join(study2, "unconfined_203_s1_static"), t20=None)             # not reached by 600 s
+run(os.path.join(out2, "unconfined_203_s1_softening_0.8"), t20=300.0)      # reached: earlier than the base
+run(os.path.join(out2, "unconfined_203_s1_softening_1.2"), t20=None)       # neither reached
+r = subprocess.run([sys.executable, TOOL, "--study", study2, "--params", "softening", "--seeds", "1",
+                    "--scenes", "unconfined", "--post-only"], capture_output=True, text=True)
+rows2 = {x["level"]: x for x in json.load(open(os.path.join(out2, "sensitivity.json")))["rows"]}
+check(f"a censored base makes the effect an upper bound ({rows2[0.8].get('censored')}, {rows2[0.8].get('rel')})",
+      r.returncode == 0 and rows2[0.8]["censored"] == "<" and rows2[0.8]["rel"] < 0 and rows2[0.8]["rel_half"] is None)
+check("both censored: no effect given", rows2[1.2]["censored"] == "unknown" and "rel" not in rows2[1.2])
 r = subprocess.run([sys.executable, TOOL, *args, "--params", "stiffness", "--plan"], capture_output=True, text=True)
 check(f"an unknown parameter is refused ({r.stderr.strip()[:120]})",
       r.returncode == 1 and "stiffness: not a parameter" in r.stderr and "Traceback" not in r.stderr)
