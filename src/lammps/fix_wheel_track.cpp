@@ -367,21 +367,27 @@ template <int DIM, int NS> void FixWheelTrack::contacts(bool update_history)
    the sample's material there (rig::outline_profile). */
 void FixWheelTrack::measure_gauges(double measured[rig::NMEASURED])
 {
-  // an outline needs every chord of its band at once (the sample's largest run of them):
-  // gathered on every rank, on the steps that read the outputs; the profile in 2D only
+  // an outline needs the runs of its band's chords over all ranks (rig::outline_profile),
+  // on the steps that read the outputs and at the full-load event; the profile in 2D only
   const rig::LocalParticles p = particles();
   std::vector<double> mine;
   rig::local_gauge_chords(p, rig.geometry.gauge_y, rig.settings.gauge_band, mine);
   // (the rig's dimension: a section on a slice of spheres is the 2D rig)
   if (rig.dim() == 2) rig::local_outline_chords(p, rig.profile_y0(), rig.profile_y1(), mine);
-  int n = (int) mine.size();
+  // the widest chord over the ranks, then each rank's runs with it, gathered and merged
+  // (exactly what one rank would find from all the chords; a few runs per band and side)
+  double gap_local = rig::widest_chord(mine), gap = 0.0;
+  MPI_Allreduce(&gap_local, &gap, 1, MPI_DOUBLE, MPI_MAX, world);
+  std::vector<double> runs;
+  rig::local_outline_runs(mine, 0.5 * (rig.geometry.sample_xlo + rig.geometry.sample_xhi), gap, runs);
+  int n = (int) runs.size();
   std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
   MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
   for (int r = 1; r < comm->nprocs; r++) offsets[r] = offsets[r - 1] + counts[r - 1];
   std::vector<double> all((size_t) offsets.back() + counts.back());
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
+  MPI_Allgatherv(runs.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
   double out[2 * (rig::OUTLINE_BINS + 1)];
-  rig::outline_profile(all, 0.5 * (rig.geometry.sample_xlo + rig.geometry.sample_xhi), out);
+  rig::outline_from_runs(all, gap, out);
   measured[0] = out[2 * rig::GAUGE_BIN];
   measured[1] = out[2 * rig::GAUGE_BIN + 1];
   for (int k = 0; k < 2 * rig::OUTLINE_BINS; k++) measured[2 + k] = out[k];

@@ -774,40 +774,63 @@ void local_outline_chords(const LocalParticles& p, double y0, double y1, std::ve
 }
 
 namespace {
-// The outer end (left: min, right: max) of the runs of chords c (sorted by their left end)
-// that hold OUTLINE_MIN_RUN chords or more, or of all of them if none does.
-double outer_end(const std::vector<std::pair<double, double>>& c, double gap, bool left) {
-  std::vector<std::array<double, 3>> runs;  // {lo, hi, count}
-  for (const auto& ch : c) {
-    if (!runs.empty() && ch.first <= runs.back()[1] + gap)
-      runs.back()[1] = std::max(runs.back()[1], ch.second), runs.back()[2] += 1.0;
+// Runs {lo, hi, count} of items {lo, hi, count} sorted by lo: an item joins the run when it
+// starts no farther than gap past the run's end.  Merging chords, or runs already merged
+// from parts of them, gives the same runs (the pieces of the union of [lo, hi + gap]).
+std::vector<std::array<double, 3>> merge(std::vector<std::array<double, 3>>& items, double gap) {
+  std::sort(items.begin(), items.end());
+  std::vector<std::array<double, 3>> runs;
+  for (const auto& it : items) {
+    if (!runs.empty() && it[0] <= runs.back()[1] + gap)
+      runs.back()[1] = std::max(runs.back()[1], it[1]), runs.back()[2] += it[2];
     else
-      runs.push_back({ch.first, ch.second, 1.0});
+      runs.push_back(it);
   }
-  bool any = false;
-  for (const auto& r : runs) any = any || r[2] >= OUTLINE_MIN_RUN;
-  double e = left ? kInf : -kInf;
-  for (const auto& r : runs)
-    if (!any || r[2] >= OUTLINE_MIN_RUN) e = left ? std::min(e, r[0]) : std::max(e, r[1]);
-  return e;
+  return runs;
 }
 }  // namespace
 
-void outline_profile(const std::vector<double>& chords, double xc, double out[2 * (OUTLINE_BINS + 1)]) {
+double widest_chord(const std::vector<double>& chords) {
+  double w = 0.0;
+  for (std::size_t m = 0; m + 2 < chords.size(); m += 3) w = std::max(w, chords[m + 2] - chords[m + 1]);
+  return w;
+}
+
+void local_outline_runs(const std::vector<double>& chords, double xc, double gap, std::vector<double>& runs) {
   constexpr int NB = OUTLINE_BINS + 1;
-  std::vector<std::pair<double, double>> side[NB][2];  // per bin: the chords left and right of xc
-  double gap = 0.0;  // the widest chord: inside the sample no gap is wider than a particle
+  std::vector<std::array<double, 3>> side[NB][2];  // per bin: the chords left and right of xc
   for (std::size_t m = 0; m + 2 < chords.size(); m += 3) {
     const double lo = chords[m + 1], hi = chords[m + 2];
-    side[(int) chords[m]][0.5 * (lo + hi) < xc ? 0 : 1].push_back({lo, hi});
-    gap = std::max(gap, hi - lo);
+    side[(int) chords[m]][0.5 * (lo + hi) < xc ? 0 : 1].push_back({lo, hi, 1.0});
   }
   for (int k = 0; k < NB; ++k)
+    for (int s = 0; s < 2; ++s)
+      for (const auto& r : merge(side[k][s], gap)) runs.insert(runs.end(), {(double) k, (double) s, r[0], r[1], r[2]});
+}
+
+void outline_from_runs(const std::vector<double>& runs, double gap, double out[2 * (OUTLINE_BINS + 1)]) {
+  constexpr int NB = OUTLINE_BINS + 1;
+  std::vector<std::array<double, 3>> side[NB][2];
+  for (std::size_t m = 0; m + 4 < runs.size(); m += 5)
+    side[(int) runs[m]][(int) runs[m + 1]].push_back({runs[m + 2], runs[m + 3], runs[m + 4]});
+  for (int k = 0; k < NB; ++k)
     for (int s = 0; s < 2; ++s) {
-      auto& c = side[k][s];
-      std::sort(c.begin(), c.end());
-      out[2 * k + s] = c.empty() ? (s == 0 ? kInf : -kInf) : outer_end(c, gap, s == 0);
+      // the outer end of the runs of OUTLINE_MIN_RUN chords or more, or of all if none
+      const auto merged = merge(side[k][s], gap);
+      bool any = false;
+      for (const auto& r : merged) any = any || r[2] >= OUTLINE_MIN_RUN;
+      double e = s == 0 ? kInf : -kInf;
+      for (const auto& r : merged)
+        if (!any || r[2] >= OUTLINE_MIN_RUN) e = s == 0 ? std::min(e, r[0]) : std::max(e, r[1]);
+      out[2 * k + s] = e;
     }
+}
+
+void outline_profile(const std::vector<double>& chords, double xc, double out[2 * (OUTLINE_BINS + 1)]) {
+  const double gap = widest_chord(chords);  // inside the sample no gap is wider than a particle
+  std::vector<double> runs;
+  local_outline_runs(chords, xc, gap, runs);
+  outline_from_runs(runs, gap, out);
 }
 
 void WheelTrack::local_start_overlaps(const LocalParticles& p, double worst[NSURF]) const {

@@ -127,6 +127,12 @@ void local_outline_chords(const LocalParticles& p, double y0, double y1, std::ve
 // chords); +-inf for an empty side.
 constexpr int OUTLINE_MIN_RUN = 3;
 void outline_profile(const std::vector<double>& chords, double xc, double out[2 * (OUTLINE_BINS + 1)]);
+// The same over MPI ranks, exactly, without gathering the chords: the widest chord (MAX
+// over the ranks), each rank's runs {bin, side, lo, hi, count} of its chords with that
+// gap, then the outlines from every rank's runs (merged by the same rule).
+double widest_chord(const std::vector<double>& chords);
+void local_outline_runs(const std::vector<double>& chords, double xc, double gap, std::vector<double>& runs);
+void outline_from_runs(const std::vector<double>& runs, double gap, double out[2 * (OUTLINE_BINS + 1)]);
 // What the adapter measures from the atoms when a measured output is read: the gauges'
 // outline {left x, right x}, then the profile's {left x, right x} per bin (+-inf: none).
 constexpr int NMEASURED = 2 + 2 * OUTLINE_BINS;

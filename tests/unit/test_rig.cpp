@@ -897,12 +897,21 @@ TEST(WheelTrack, OutlineOverTheHeight) {
     EXPECT_DOUBLE_EQ(o2[2 * 3], 0.0);
     EXPECT_DOUBLE_EQ(o2[2 * 3 + 1], 0.0242);
   }
-  // the chords of two ranks together give the same profile (the adapter gathers them)
-  std::vector<double> a(chords.begin(), chords.begin() + 6), b(chords.begin() + 6, chords.end()), ab = b;
-  ab.insert(ab.end(), a.begin(), a.end());
-  double lo2[2 * (OUTLINE_BINS + 1)];
-  outline_profile(ab, 0.025, lo2);
-  for (int k = 0; k < 2 * (OUTLINE_BINS + 1); k++) EXPECT_EQ(lo2[k], lo[k]) << k;
+  // three ranks, each with every third chord (interleaved): their runs with the widest
+  // chord of all, merged, give the same outlines as all the chords on one rank (the adapter)
+  {
+    std::vector<double> part[3];
+    for (std::size_t m = 0; m < chords.size(); m += 3)
+      part[(m / 3) % 3].insert(part[(m / 3) % 3].end(), chords.begin() + m, chords.begin() + m + 3);
+    double gap = 0.0;
+    for (auto& q : part) gap = std::max(gap, widest_chord(q));
+    EXPECT_EQ(gap, widest_chord(chords));
+    std::vector<double> runs;
+    for (auto& q : part) local_outline_runs(q, 0.025, gap, runs);
+    double lo2[2 * (OUTLINE_BINS + 1)];
+    outline_from_runs(runs, gap, lo2);
+    for (int k = 0; k < 2 * (OUTLINE_BINS + 1); k++) EXPECT_EQ(lo2[k], lo[k]) << k;
+  }
 
   WheelTrack r;
   RigGeometry g;
