@@ -1100,23 +1100,31 @@ void PairGranVepd::read_restart_settings(FILE *fp)
   }
 }
 
+// The per-category tallies of the last counted step, summed over the ranks: per category
+// {intact, D_ve > 0, D_ep > 0, sum of D_ve, sum of D_ep, touching} (NTALLY values).
+std::vector<double> PairGranVepd::reduced_tallies() const
+{
+  const int nc = (int) categories.size();
+  std::vector<double> local(NTALLY * nc), sum(NTALLY * nc);
+  for (int c = 0; c < nc; c++) {
+    const double v[NTALLY] = {intact_now[c], dve_now[c], dep_now[c], dve_sum[c], dep_sum[c], touching_now[c]};
+    for (int k = 0; k < NTALLY; k++) local[NTALLY * c + k] = v[k];
+  }
+  MPI_Allreduce(local.data(), sum.data(), NTALLY * nc, MPI_DOUBLE, MPI_SUM, world);
+  return sum;
+}
+
 // Per category: intact, broken, damaged (D_ve > 0), damaged (D_ep > 0), created; then
 // the same five summed over the categories.
 std::vector<double> PairGranVepd::global_counts()
 {
   const int nc = (int) categories.size();
-  std::vector<double> local(3 * nc), sum(3 * nc);
-  for (int c = 0; c < nc; c++) {
-    local[3 * c] = intact_now[c];
-    local[3 * c + 1] = dve_now[c];
-    local[3 * c + 2] = dep_now[c];
-  }
-  MPI_Allreduce(local.data(), sum.data(), 3 * nc, MPI_DOUBLE, MPI_SUM, world);
+  const std::vector<double> sum = reduced_tallies();
   std::vector<double> out(NCOUNT * (nc + 1), 0.0);
   for (int c = 0; c < nc; c++) {
     // bonds never form again, so every bond made and no longer intact has broken
-    const double vals[NCOUNT] = {sum[3 * c], created[c] - sum[3 * c], sum[3 * c + 1],
-                                 sum[3 * c + 2], created[c]};
+    const double *t = &sum[NTALLY * c];
+    const double vals[NCOUNT] = {t[0], created[c] - t[0], t[1], t[2], created[c]};
     for (int k = 0; k < NCOUNT; k++) {
       out[NCOUNT * c + k] = vals[k];
       out[NCOUNT * nc + k] += vals[k];
@@ -1130,14 +1138,12 @@ std::vector<double> PairGranVepd::global_counts()
 std::vector<double> PairGranVepd::global_state()
 {
   const int nc = (int) categories.size();
-  std::vector<double> local(4 * nc), sum(4 * nc);
+  const std::vector<double> tallies = reduced_tallies();
+  std::vector<double> sum(4 * nc);    // {intact, sum D_ve, sum D_ep, touching}
   for (int c = 0; c < nc; c++) {
-    local[4 * c] = intact_now[c];
-    local[4 * c + 1] = dve_sum[c];
-    local[4 * c + 2] = dep_sum[c];
-    local[4 * c + 3] = touching_now[c];
+    const double *t = &tallies[NTALLY * c];
+    sum[4 * c] = t[0], sum[4 * c + 1] = t[3], sum[4 * c + 2] = t[4], sum[4 * c + 3] = t[5];
   }
-  MPI_Allreduce(local.data(), sum.data(), 4 * nc, MPI_DOUBLE, MPI_SUM, world);
   std::vector<double> out(NSTATE * (nc + 1), 0.0);
   double all[4] = {0.0, 0.0, 0.0, 0.0};
   const auto put = [&](int at, const double *v) {

@@ -123,6 +123,8 @@ class PairGranVepd : public Pair {
   std::vector<double> created;       // bonds made, per category (restart)
   std::vector<double> intact_now, dve_now, dep_now;    // this rank, last counted step
   std::vector<double> dve_sum, dep_sum, touching_now;  // (the same steps)
+  enum { NTALLY = 6 };
+  std::vector<double> reduced_tallies() const;         // the six above per category, over the ranks
   vepd::Stats stats;
   double dt_last;
 
