@@ -32,6 +32,8 @@
                                            own (simulated) time
   PARAM_GROUPS, group_factors(point)       the named groups of keys one factor scales
   run_done(prefix), deck_command(...)      a run finished (its log); a deck's command line
+  run_deck(lmp, scene, sample, prefix, v)  one run that goes on from its latest restart file
+                                           after an interruption; PREFIX.wall: its cost
 
 A table's column names are those of its header: the last comment line ('# name name
 ...') before the first row, or, in a file without comment lines there, a first line of
@@ -421,13 +423,73 @@ def run_done(prefix):
         return False
 
 
-def deck_command(lmp, scene, sample, prefix, variables):
+def deck_command(lmp, scene, sample, prefix, variables, log=True):
     """The command line of one run of examples/SCENE/in.SCENE (run it in that folder): the
-    sample, the prefix and its log, and -var NAME VALUE for each of variables (a dict)."""
+    sample, the prefix and its log, and -var NAME VALUE for each of variables (a dict).
+    log=False: -log none (a resumed run: the deck appends to PREFIX.log itself, and -log
+    would empty it first)."""
     cmd = [*lmp.split(), "-in", f"in.{scene}", "-var", "sample", os.path.abspath(sample)]
     for name, value in variables.items():
         cmd += ["-var", name, value if isinstance(value, str) else repr(value)]
-    return cmd + ["-var", "prefix", prefix, "-log", prefix + ".log", "-screen", "none", "-nocite"]
+    return cmd + ["-var", "prefix", prefix, "-log", prefix + ".log" if log else "none", "-screen", "none", "-nocite"]
+
+
+def restart_files(prefix):
+    """PREFIX.restart.STEP files, by step (the decks' -var restart)."""
+    import glob
+    files = []
+    for f in glob.glob(glob.escape(prefix) + ".restart.*"):
+        step = f.rsplit(".", 1)[1]
+        if step.isdigit():
+            files.append((int(step), f))
+    return [f for _, f in sorted(files)]
+
+
+def run_deck(lmp, scene, sample, prefix, variables, restart=200000, keep_restarts=False, root=None):
+    """Run examples/SCENE/in.SCENE to its end, going on from where an interrupted run of
+    PREFIX stopped: restart files every `restart` steps (-var restart), and a run that has
+    some but no finished log is resumed from the latest (-var resume yes; the deck drops
+    what was written after it).  A finished run is not run again.  PREFIX.wall gets the
+    run's cost in wall seconds without the work done twice: the finished parts, and of an
+    interrupted one its time up to its last restart file (PREFIX.segments.json keeps the
+    parts).  At the end only the last restart file is kept (keep_restarts: all).
+    Returns the exit status (0 for a finished run)."""
+    import json
+    import subprocess
+    import time
+    if run_done(prefix):
+        return 0
+    seg_path = prefix + ".segments.json"
+    segments = []
+    restarts = restart_files(prefix)
+    if os.path.exists(seg_path) and restarts:
+        with open(seg_path) as f:
+            segments = json.load(f)
+    for s in segments:          # an interrupted part counts up to its last restart file
+        if s.get("end") is None:
+            s["end"] = max(s["start"], os.path.getmtime(restarts[-1]))
+            s["interrupted"] = True
+    resume = bool(restarts) and os.path.exists(prefix + ".log")
+    v = dict(variables)
+    v["restart"] = str(int(restart))
+    if resume:
+        v["resume"] = "yes"
+    cmd = deck_command(lmp, scene, sample, prefix, v, log=not resume)
+    segments.append({"start": time.time(), "end": None, "resumed": resume})
+    with open(seg_path, "w") as f:
+        json.dump(segments, f)
+    cwd = os.path.join(root or os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "examples", scene)
+    with open(prefix + ".out", "a" if resume else "w") as out:
+        rc = subprocess.run(cmd, cwd=cwd, stdout=out, stderr=subprocess.STDOUT).returncode
+    segments[-1]["end"] = time.time()
+    with open(seg_path, "w") as f:
+        json.dump(segments, f)
+    with open(prefix + ".wall", "w") as f:
+        f.write(f"{round(sum(s['end'] - s['start'] for s in segments))}\n")
+    if rc == 0 and run_done(prefix) and not keep_restarts:
+        for old in restart_files(prefix)[:-1]:
+            os.remove(old)
+    return rc
 
 
 def group_factors(point):

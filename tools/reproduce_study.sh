@@ -5,7 +5,7 @@
 #                            [--time 600] [--cyclic-passes 40] [--cyclic-mscale 100]
 #                            [--cyclic-scenes "unconfined confined"] [--cyclic-every 100] [--only PATTERN]
 #                            [--post-only] [--quick] [--lmp PATH (no set-up: that lmp)]
-#                            [--load 556] [--seeds-203 "1 2 3 4 5"] [--seeds-254 "1 2 3"]
+#                            [--load 556] [--restart 200000] [--seeds-203 "1 2 3 4 5"] [--seeds-254 "1 2 3"]
 #                            [--anchor [--anchor-loads "400 500 600 700 850 1000"]] [--sensitivity]
 # Static runs (DIR): confined and unconfined x 203.3 mm (random structures --seeds-203) and
 # 254 mm (--seeds-254), --time s of loading (the equivalent static loading time of seed
@@ -24,8 +24,9 @@
 # scaling of 100 or less (docs/results.md: a pulse lasts 84 ms, and scaling slows the
 # sample's bounce on the plate by its square root).
 # --only runs the runs whose name (e.g. confined_254_s1_static) matches the glob PATTERN.
-# A run whose log says it is done is kept: after an interruption the script goes on where
-# it stopped. --post-only redraws the figures and tables from the runs there are.
+# A run whose log says it is done is kept, and an interrupted run goes on from its latest
+# restart file (every --restart steps; tools/run_deck.py): after an interruption the same
+# command goes on where it stopped. --post-only redraws the figures and tables from the runs there are.
 # --quick: one 60 x 25 mm sample, 2 s of static loading and 2 cyclic passes (tests the
 # plumbing in a minute).
 # Cost here (one core each; docs/results.md has the measured table): at mscale 1e4 an
@@ -37,7 +38,7 @@ ROOT=$(pwd)
 PY=/usr/bin/python3
 OUT=study MSCALE=1e4 JOBS=2 LOADING=static TIME=600 QUICK=0 EVERY=2000 FRAMES=12
 CPASSES=40 CMSCALE=100 CEVERY=100 CSCENES="unconfined confined" ONLY="*" POST=0 LMP=""
-LOAD=556 SEEDS203="1 2 3 4 5" SEEDS254="1 2 3" ANCHOR=0 ALOADS="400 500 600 700 850 1000" SENS=0
+LOAD=556 RESTART=200000 SEEDS203="1 2 3 4 5" SEEDS254="1 2 3" ANCHOR=0 ALOADS="400 500 600 700 850 1000" SENS=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) OUT=$2; shift 2 ;;
@@ -54,6 +55,7 @@ while [ $# -gt 0 ]; do
     --quick) QUICK=1; shift ;;
     --lmp) LMP=$2; shift 2 ;;
     --load) LOAD=$2; shift 2 ;;
+    --restart) RESTART=$2; shift 2 ;;
     --seeds-203) SEEDS203=$2; shift 2 ;;
     --seeds-254) SEEDS254=$2; shift 2 ;;
     --anchor) ANCHOR=1; shift ;;
@@ -106,7 +108,8 @@ if [ $POST = 0 ]; then
       --lmp "$LMP" --quiet
   done
 
-  # the runs, JOBS at a time; each records its wall time in PREFIX.wall
+  # the runs, JOBS at a time, through tools/run_deck.py: restart files every RESTART
+  # steps, an interrupted run goes on from its latest, and PREFIX.wall gets its cost
   jobs_file=$OUT/jobs.txt
   : > "$jobs_file"
   add_run() {    # folder scene sample-name seed loading time mscale extra... (SUFFIX: the name's end)
@@ -116,11 +119,9 @@ if [ $POST = 0 ]; then
     # shellcheck disable=SC2053
     [[ $run == $ONLY ]] || return 0
     grep -qs "wheel-tracking run done" "$p.log" && return 0
-    echo "cd $ROOT/examples/$scene && s0=\$(date +%s) && $LMP -in in.$scene" \
-         "-var sample $OUT/sample_${name}_s${seed}.data -var time $t -var mscale $ms -var load $LOAD" \
-         "-var loading $loading $* -var prefix $p" \
-         "-log $p.log -screen none -nocite > $p.out 2>&1; rc=\$?;" \
-         "echo \$(( \$(date +%s) - s0 )) > $p.wall; exit \$rc" >> "$jobs_file"
+    echo "$PY $ROOT/tools/run_deck.py --lmp $LMP --scene $scene --restart $RESTART" \
+         "--sample $OUT/sample_${name}_s${seed}.data --prefix $p -var time $t -var mscale $ms -var load $LOAD" \
+         "-var loading $loading $*" >> "$jobs_file"
   }
   if [ $ANCHOR = 1 ]; then
     IFS=: read -r name w h seed <<< "${SAMPLES# }"

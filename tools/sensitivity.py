@@ -14,7 +14,8 @@ the base level).  Each other level is one run per scene and structure,
 DIR/sensitivity/SCENE_203_sSEED_PARAM_LEVEL, with the parameter file scaled
 (asphalt_io.PARAM_GROUPS: strength = C0 and sigma0t, softening = u_c, E0 = E_f^0,
 maxwell = E_km, friction = the plate's, walls' and wheel's mu) or the load times the
-level.  A finished run is kept: the same command goes on after an interruption.
+level.  A finished run is kept, and an interrupted one goes on from its latest restart file
+(asphalt_io.run_deck): the same command goes on after an interruption.
 --plan prints the runs still to do and their CPU time estimated from the base runs' wall
 times.
 
@@ -32,7 +33,6 @@ import json
 import math
 import os
 import shutil
-import subprocess
 import sys
 
 import numpy as np
@@ -83,7 +83,7 @@ def command(a, st, scene, seed, param, level, prefix, pfile):
         v["params"] = pfile
     if scene == "unconfined":
         v["stop_rut"] = "0.02"
-    return asphalt_io.deck_command(a.lmp, scene, os.path.join(a.study, f"sample_{a.width}_s{seed}.data"), prefix, v)
+    return os.path.join(a.study, f"sample_{a.width}_s{seed}.data"), v
 
 
 def main(argv=None):
@@ -148,10 +148,10 @@ def main(argv=None):
         return 0
     if todo and not a.post_only:
         def one(job):
-            cmd, scene, prefix = job
-            r = subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", scene), capture_output=True, text=True)
-            if r.returncode != 0:
-                print(f"sensitivity: {os.path.basename(prefix)} failed (exit {r.returncode}; {prefix}.log)", flush=True)
+            (sample, v), scene, prefix = job
+            rc = asphalt_io.run_deck(a.lmp, scene, sample, prefix, v, root=ROOT)
+            if rc != 0:
+                print(f"sensitivity: {os.path.basename(prefix)} failed (exit {rc}; {prefix}.log)", flush=True)
             else:
                 print(f"sensitivity: {os.path.basename(prefix)} done", flush=True)
         with concurrent.futures.ThreadPoolExecutor(max(1, a.jobs)) as pool:

@@ -25,6 +25,10 @@ if(ASPHALT_DEM_WITH_LAMMPS)
   add_test(NAME tools.calibrate COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate.py
                                         --lmp $<TARGET_FILE:lmp>)
   set_tests_properties(tools.calibrate PROPERTIES LABELS "tools" TIMEOUT 600)
+  # issue 20: a run killed after a restart file goes on from it (tools/run_deck.py)
+  add_test(NAME tools.run_deck COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_run_deck.py
+                                       --lmp $<TARGET_FILE:lmp>)
+  set_tests_properties(tools.run_deck PROPERTIES LABELS "tools" TIMEOUT 300)
   foreach(case convert render)
     add_test(NAME tools.dump2vtk.${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_dump2vtk.py ${case}
