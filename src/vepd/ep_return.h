@@ -169,21 +169,35 @@ struct CaseP {
   double p0 = 0.0;    // phase 1: k en0, or exactly sigma0t at the apex (so r(0) >= 0 there)
   double y0 = 1.0;    // exp(-xi0)
   mutable int inner = 0;
-  struct Out { double r, en, q, dupn, dups, xi, y; };
+  // dr: the slope of r along the path (d u, d p) given to at(), NaN if not asked for
+  struct Out { double r, en, q, dupn, dups, xi, y, dr = std::numeric_limits<double>::quiet_NaN(); };
   Out solve_at(const SPoint& P) const {
     if (linear) return at(en0 * P.oms, u0 + en0 * P.s, p0 * P.oms);
     const double w = W * (P.s / P.oms), en = en0 - w;
     return at(en, u0 + w, k * en);
   }
-  // p = k e_n (passed separately so that the apex is hit exactly)
-  Out at(double en, double u, double p) const {
-    if (en >= 0.0) {  // (e_n = 0: the limit of both branches; this one stays finite when D = 1)
+  // With the slope d r/d s (the outer Newton steps): phase 1, s of the linear map
+  Out at_s(const SPoint& P) const { return at(en0 * P.oms, u0 + en0 * P.s, p0 * P.oms, en0, -p0); }
+  // ... phase 2, w (e_n = en0 - w; at w = 0 the compression side's slope, also from e_n = 0)
+  Out at_w(double w) const { const double en = en0 - w; return at(en, u0 + w, k * en, 1.0, -k, true); }
+  // p = k e_n (passed separately so that the apex is hit exactly); (du, dp): a direction
+  // along which to give the slope of r (0, 0: none); comp: the compression side at e_n = 0
+  Out at(double en, double u, double p, double du = 0.0, double dp = 0.0, bool comp = false) const {
+    if (en > 0.0 || (en == 0.0 && !comp)) {  // (e_n = 0: the limit of both branches; this one stays finite when D = 1)
       // p <= sigma0t < p*
-      const double x = u / (c.tp * (c.C0 - c.tp * p));
+      const double A = c.C0 - c.tp * p;
+      const double x = u / (c.tp * A);
       const double Q = ks * q_tr / (1.0 + x * ks);
       const double dups = x * Q;
       const double xi = xi0 + u * c.ucn_inv + dups * c.ucs_inv;
-      return Out{yield_residual(c, p, Q, 1.0), en, Q / ks, u, dups, xi, std::exp(-xi)};
+      Out o{yield_residual(c, p, Q, 1.0), en, Q / ks, u, dups, xi, std::exp(-xi)};
+      if (du != 0.0 || dp != 0.0) {  // D-free: r(p, Q) at y = 1 (Eq. 14 scaled by 1 - D)
+        const double dx = (du * A + u * c.tp * dp) / (c.tp * A * A), dQ = -ks * Q * dx / (1.0 + x * ks);
+        const double sA = std::sqrt(c.beta * c.beta * Q * Q + c.c0t * c.c0t), sB = c.C0 - p * c.t;
+        const double den = sA + sB;
+        o.dr = 2.0 * (sB * c.beta * c.beta * Q * dQ / sA + sA * c.t * dp) / (den * den);
+      }
+      return o;
     }
     const double sn = p, ae = -c.tp * sn;  // tp k |e_n| >= 0
     // P(y) = dgam g_s = u ks y / (tp (C0 y + tp k |e_n|))
@@ -234,8 +248,24 @@ struct CaseP {
       }
     }
     const double y = (xi == xi_last) ? y_last : std::exp(-xi), Pv = Pf(y);
-    const double q = q_tr / (1.0 + Pv);
-    return Out{yield_residual(c, sn, ks * y * q, y), en, q, u, q_tr * Pv / (1.0 + Pv), xi, y};
+    const double q = q_tr / (1.0 + Pv), ss = ks * y * q;
+    Out o{yield_residual(c, sn, ss, y), en, q, u, q_tr * Pv / (1.0 + Pv), xi, y};
+    if ((du != 0.0 || dp != 0.0) && y > 0.0) {
+      // the damage follows the path through h(xi) = 0 (implicit function), then r =
+      // (sA - sB)/(sA + sB) of Eq. 14 below the apex
+      const double Cy = c.C0 * y + ae, g = q_tr / ((1.0 + Pv) * (1.0 + Pv)), dae = -c.tp * dp;
+      const double Pd = ks * y * du / (c.tp * Cy) - Pv * dae / Cy;  // dP at fixed y
+      const double hx = 1.0 + c.ucs_inv * g * Pv * ae / Cy;         // dh/dxi
+      const double hd = -c.ucn_inv * du - c.ucs_inv * g * Pd;        // dh along the path
+      const double dy = y * hd / hx;                                 // dy = -y dxi, dxi = -hd/hx
+      const double dP = Pd + Pv * ae / (y * Cy) * dy;
+      const double dss = ks * (dy * q - y * g * dP);
+      const double cc = c.c0t * y, sA = std::sqrt(c.beta * c.beta * ss * ss + cc * cc), sB = c.C0 * y - sn * c.t;
+      const double dsA = (c.beta * c.beta * ss * dss + c.c0t * cc * dy) / sA, dsB = c.C0 * dy - c.t * dp;
+      const double den = sA + sB;
+      o.dr = 2.0 * (sB * dsA - sA * dsB) / (den * den);
+    }
+    return o;
   }
   Eval operator()(const SPoint& P) const { return Eval{solve_at(P).r}; }
 };
@@ -326,11 +356,40 @@ inline EpResult ep_return(const EpConst& c, double k, double ks, double en_tr, d
         if (!(oa.r > ftol)) return finish(oa, P1.inner);
         f0 = oa.r;
       }
+      // Newton from s = 0 (r > 0) with d r/d s: for the increments of a step, two or
+      // three points (a bracketed secant on [0, 1] took four or five).  A step that
+      // leaves the bracket known so far, or no convergence in six: the bracketed solve on
+      // the narrowest bracket found.  (r falls along the path: its root is unique.)
+      SPoint slo{0.0, 1.0}, shi{1.0, 0.0};
+      double rlo = f0, rhi = 0.0;
+      bool hi_known = false;
+      {
+        SPoint sp = slo;
+        auto o = P1.at_s(sp);
+        R.iters++;
+        for (int it = 0;; ++it) {
+          if (std::fabs(o.r) <= ftol) return finish(o, P1.inner);
+          if (o.r > 0.0) slo = sp, rlo = o.r; else shi = sp, rhi = o.r, hi_known = true;
+          const double d = o.r / o.dr;
+          const SPoint sn{sp.s - d, sp.oms + d};  // both parts: e_n = en0 (1 - s) keeps its precision near 0
+          if (it == 5 || !(sn.s > slo.s && sn.s < shi.s)) break;
+          sp = sn;
+          o = P1.at_s(sp);
+          R.iters++;
+        }
+      }
+      if (hi_known) {
+        auto S = bracket_solve(P1, slo, shi, rlo, rhi, ftol, c.maxit);
+        R.iters += S.iters;
+        R.converged = S.converged;
+        const auto o = P1.solve_at((S.fx <= ftol) ? S.x : S.hi);
+        return finish(o, P1.inner);
+      }
       const auto o1 = P1.solve_at(SPoint{1.0, 0.0});  // at e_n = 0
       const double f1 = o1.r;
       R.iters++;
       if (f1 <= 0.0) {
-        auto S = bracket_solve(P1, SPoint{0.0, 1.0}, SPoint{1.0, 0.0}, f0, f1, ftol, c.maxit);
+        auto S = bracket_solve(P1, slo, SPoint{1.0, 0.0}, rlo, f1, ftol, c.maxit);
         R.iters += S.iters;
         R.converged = S.converged;
         const auto o = P1.solve_at((S.fx <= ftol) ? S.x : S.hi);
@@ -358,6 +417,30 @@ inline EpResult ep_return(const EpConst& c, double k, double ks, double en_tr, d
     auto wr = [](const SPoint& P) { return P.s / P.oms; };
     SPoint lo, hi;
     double flo, fhi;
+    // Newton on w from the phase start (r > 0) with d r/d w, as in phase 1; a bracket
+    // found on the way goes to the bracketed solve.  (Not near D -> 1, where the root
+    // may lie decades below W: the downward search below is made for that.)
+    if (!(Wlow < 1e-2 * W)) {
+      double wlo = 0.0, rlo = f0, whi = std::numeric_limits<double>::infinity(), rhi = 0.0, w = 0.0;
+      auto o = P2.at_w(w);
+      R.iters++;
+      for (int it = 0;; ++it) {
+        if (std::fabs(o.r) <= ftol) return finish(o, P2.inner);
+        if (o.r > 0.0) wlo = w, rlo = o.r; else whi = w, rhi = o.r;
+        const double wn = w - o.r / o.dr;
+        if (it == 5 || !(wn > wlo && wn < whi)) break;
+        w = wn;
+        o = P2.at_w(w);
+        R.iters++;
+      }
+      if (whi < std::numeric_limits<double>::infinity()) {  // w/W = s/(1-s)
+        auto S = bracket_solve(P2, pt(wlo / W), pt(whi / W), rlo, rhi, ftol, c.maxit);
+        R.iters += S.iters;
+        R.converged = S.converged;
+        const auto os = P2.solve_at((S.fx <= ftol) ? S.x : S.hi);
+        return finish(os, P2.inner);
+      }
+    }
     if (!bracket(P2, f0, lo, hi, flo, fhi)) return full_damage_or_fail(P2.solve_at(hi), P2.inner, R);
     if (lo.s == 0.0 && Wlow < 1e-2 * W) {  // root in (0, W]: look for it further down
       for (int j = 1; j < nHi; ++j) {

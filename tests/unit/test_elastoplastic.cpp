@@ -245,7 +245,9 @@ TEST(EpReturnCounters, IterationLimitIsCounted) {
     vepd::BondOutput o;
     for (int k = 0; k < 200; ++k) {
       law.init_bond(s.data(), 2e-3);
-      const double dus = 1e-5 * (1 + k % 13), dun = -2e-6 * (k % 7);
+      // (large enough that Case P's Newton start leaves its bracket and the bracketed
+      // solve needs more than ep_max_iter = 10 iterations on some of them)
+      const double dus = 1e-4 * (1 + k % 13), dun = -2e-5 * (k % 7);
       law.update(s.data(), 1.0 / 2e-3, dun, &dus, o, &st);
     }
     return st;
