@@ -452,7 +452,9 @@ def run_deck(lmp, scene, sample, prefix, variables, restart=200000, keep_restart
     what was written after it).  A finished run is not run again.  PREFIX.wall gets the
     run's cost in wall seconds without the work done twice: the finished parts, and of an
     interrupted one its time up to its last restart file (PREFIX.segments.json keeps the
-    parts).  At the end only the last restart file is kept (keep_restarts: all).
+    parts); PREFIX.cpu the same in lmp's CPU seconds (a part's own, which a paused run
+    (SIGSTOP) does not inflate; an interrupted part counts its wall time up to its last
+    restart file, the best known).  At the end only the last restart file is kept (keep_restarts: all).
     Returns the exit status (0 for a finished run)."""
     import json
     import subprocess
@@ -480,12 +482,17 @@ def run_deck(lmp, scene, sample, prefix, variables, restart=200000, keep_restart
         json.dump(segments, f)
     cwd = os.path.join(root or os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "examples", scene)
     with open(prefix + ".out", "a" if resume else "w") as out:
-        rc = subprocess.run(cmd, cwd=cwd, stdout=out, stderr=subprocess.STDOUT).returncode
+        job = subprocess.Popen(cmd, cwd=cwd, stdout=out, stderr=subprocess.STDOUT)
+        _, status, usage = os.wait4(job.pid, 0)
+        job.returncode = rc = os.waitstatus_to_exitcode(status)
     segments[-1]["end"] = time.time()
+    segments[-1]["cpu"] = usage.ru_utime + usage.ru_stime
     with open(seg_path, "w") as f:
         json.dump(segments, f)
     with open(prefix + ".wall", "w") as f:
         f.write(f"{round(sum(s['end'] - s['start'] for s in segments))}\n")
+    with open(prefix + ".cpu", "w") as f:
+        f.write(f"{round(sum(s.get('cpu', s['end'] - s['start']) for s in segments))}\n")
     if rc == 0 and run_done(prefix) and not keep_restarts:
         for old in restart_files(prefix)[:-1]:
             os.remove(old)

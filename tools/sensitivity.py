@@ -122,8 +122,9 @@ def main(argv=None):
     base = {(s, seed): os.path.join(a.study, f"{s}_{a.width}_s{seed}_static") for s in scenes for seed in seeds}
     todo, cost = [], {}
     for (s, seed), prefix in base.items():
-        if os.path.exists(prefix + ".wall") and asphalt_io.run_done(prefix):
-            with open(prefix + ".wall") as f:
+        spent = next((prefix + e for e in (".cpu", ".wall") if os.path.exists(prefix + e)), None)
+        if spent and asphalt_io.run_done(prefix):     # CPU seconds (tools/run_deck.py), else wall
+            with open(spent) as f:
                 cost.setdefault(s, []).append(float(f.read().split()[0]))
     runs = {}
     for x in params:
@@ -143,7 +144,7 @@ def main(argv=None):
     est = sum(np.mean(cost[s]) if s in cost else float("nan") for _, s, _ in todo)
     print(f"sensitivity: {len(runs)} runs ({len(params)} parameters x {len(levels)} levels x {len(scenes)} scenes "
           f"x {len(seeds)} structures), {len(todo)} to do, about {est / 3600:.1f} CPU hours from the base runs' "
-          f"wall times" + (f"; base runs not finished: {', '.join(missing_base)}" if missing_base else ""))
+          f"CPU (or wall) times" + (f"; base runs not finished: {', '.join(missing_base)}" if missing_base else ""))
     if a.plan:
         return 0
     if todo and not a.post_only:

@@ -171,20 +171,30 @@ def lateral_flow(t, d, rec):
         for src, key in (("gauges", "fn_lateral"), ("bulge", "fn_lateral_bulge"), ("bulge_mean", "fn_lateral_bulge_mean"))}
 
 
+def cost(r):
+    """A run's CPU minutes (PREFIX.cpu), else its wall minutes marked so."""
+    if r.get("cpu_s") is not None:
+        return f"{r['cpu_s'] / 60:.1f}"
+    return "—" if r["wall_s"] is None else f"{r['wall_s'] / 60:.1f} (wall)"
+
+
 def run_record(prefix, stop_rut, height=0.05, t_ref=600.0):
     d = asphalt_io.read_table(prefix + ".rut.dat")
     name = os.path.basename(prefix)
     scene, width, seed, loading = NAME.match(name).groups()
-    wall = None
+    wall = cpu = None
     if os.path.exists(prefix + ".wall"):
         with open(prefix + ".wall") as f:
             wall = float(f.read().split()[0])
+    if os.path.exists(prefix + ".cpu"):    # (tools/run_deck.py; not inflated by a paused run)
+        with open(prefix + ".cpu") as f:
+            cpu = float(f.read().split()[0])
     with open(prefix + ".log") as f:
         log = f.read()
     done = asphalt_io.run_done(prefix)
     t, rut = d["t"], d["rut_contact"]
     rec = {"name": name, "scene": scene, "width": width, "seed": int(seed), "loading": loading,
-           "done": done, "wall_s": wall, "t_end": float(t[-1]), "passes_end": float(d["passes"][-1]),
+           "done": done, "wall_s": wall, "cpu_s": cpu, "t_end": float(t[-1]), "passes_end": float(d["passes"][-1]),
            "rut_mm": 1e3 * float(rut[-1]), "intact": int(d["intact"][-1]), "broken": int(d["broken"][-1]),
            "damaged_ve": int(d["damaged_ve"][-1]), "damaged_ep": int(d["damaged_ep"][-1]),
            "disks_lost": int(d["disks"][0] - d["disks"][-1]),
@@ -334,7 +344,7 @@ def pair(x, key, f="{:.0f}"):
 def runs_table(recs):
     lines = ["| run | loading time (s) | rut depth (mm) | bonds broken / intact | walls L / R (N/m) or "
              "lateral L / R (mm) | flow number: vertical, rate / Francken (s) | lateral (sum), rate / Francken (s) "
-             "| broken at the flow number | wall time (min) | vertical flow number in passes, rate / Francken "
+             "| broken at the flow number | CPU time (min; or wall) | vertical flow number in passes, rate / Francken "
              "| EN 12697-22: WTS (mm / 1000 cycles) / PRD (%) |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in recs:
@@ -343,7 +353,7 @@ def runs_table(recs):
         stop = " (20 mm)" if r["stopped_at_rut"] else ("" if r["done"] else " (not finished)")
         lines.append(f"| {r['name']} | {r['t_end']:.4g}{stop} | {r['rut_mm']:.2f} | {r['broken']} / {r['intact']} | {side} | "
                      f"{pair(r, 'fn_vertical')} | {pair(r, 'fn_lateral')} | "
-                     f"{fmt(r.get('broken_at_fn'), '{:d}')} | {fmt(None if r['wall_s'] is None else r['wall_s'] / 60, '{:.1f}')} | "
+                     f"{fmt(r.get('broken_at_fn'), '{:d}')} | {cost(r)} | "
                      f"{pair(r, 'fn_vertical_passes')} | "
                      f"{fmt(r.get('wts_mm_per_1000_cycles'), '{:.3g}')} / {fmt(r.get('prd_percent'), '{:.3g}')} |")
     return "\n".join(lines)

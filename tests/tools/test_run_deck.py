@@ -80,6 +80,9 @@ check(f"two parts recorded, the first interrupted ({seg})",
 wall = float(open(cut + ".wall").read())
 parts = sum(s["end"] - s["start"] for s in seg)
 check(f"PREFIX.wall is the parts' sum ({wall} s, {parts:.2f} s)", abs(wall - parts) <= 0.5 + 1e-9)
+cpu = float(open(cut + ".cpu").read())
+check(f"PREFIX.cpu: lmp's CPU seconds, the finished part's own ({cpu} s, wall {wall} s)",
+      0 < cpu <= wall + 1 and abs(cpu - sum(s.get("cpu", s["end"] - s["start"]) for s in seg)) <= 0.5 + 1e-9)
 check("only the last restart file is kept", len(asphalt_io.restart_files(cut)) == 1)
 
 # a finished run is not run again
