@@ -73,6 +73,15 @@ def resume(args, c):
                max(near) <= 1e-6 * scale)
         c.true(f"resumed {k} as uninterrupted, to the end ({worst:.3g} of {scale:.3g})", worst <= 1e-3 * scale)
     c.true("the resumed part moved on", b["rut_contact"][-1] > b["rut_contact"][len(b["step"]) // 2])
+    # -var time is where a resumed run ends: a time before its restart file's is refused
+    # with a message (LAMMPS alone would say 'Invalid run command upto value')
+    cmd = [*lmptest.shlex.split(args.lmp), "-in", "in.confined", "-var", "sample", sample, "-var", "time", "0.005",
+           "-var", "prefix", os.path.join(work, "parts"), "-var", "resume", "yes", "-var", "mscale", "1",
+           "-log", "none", "-nocite"]
+    r = subprocess.run(cmd, cwd=os.path.join(ROOT, "examples", "confined"), capture_output=True, text=True, timeout=300)
+    c.true(f"a resumed run to a time before its restart file's is refused ({r.stdout.strip()[-200:]})",
+           r.returncode != 0 and "ERROR: -var time 0.005 is before the time of the restart file" in r.stdout
+           and "Invalid run" not in r.stdout)
     if not args.keep:
         shutil.rmtree(work, ignore_errors=True)
 

@@ -263,6 +263,15 @@ def resume(args, c):
     for col in ("wheel_z", "wheel_vz", "rut_contact", "wheel_force", "patch_area", "mid_passes", "intact"):
         c.true(f"the same {col} in every row", a[col] == b[col])
     c.true("the resumed run said where it went on from", "kept" in log)
+    # a resumed run to a loading time before its restart file's is refused with a message
+    # (fix halt would end it at once, and the run would say it is done)
+    try:
+        run_demo(args, work, 1, slab, "parts", time="0.01", extra=("-var", "resume", "yes"))
+        refused = ""
+    except SystemExit:
+        refused = open(os.path.join(work, "parts.log")).read()
+    c.true("a resumed run to a time before its restart file's is refused",
+           "ERROR: -var time 0.01 is before the loading time of the restart file" in refused)
     if not args.keep:
         shutil.rmtree(work, ignore_errors=True)
 
