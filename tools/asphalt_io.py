@@ -31,6 +31,7 @@
                                            loading time from PREFIX.rut.dat, else the dump's
                                            own (simulated) time
   PARAM_GROUPS, group_factors(point)       the named groups of keys one factor scales
+  wall_mu(path=AC10)                       the wall laws' one friction coefficient (the plate's default)
   run_done(prefix), deck_command(...)      a run finished (its log); a deck's command line
   run_deck(lmp, scene, sample, prefix, v)  one run that goes on from its latest restart file
                                            after an interruption; PREFIX.wall: its cost
@@ -511,6 +512,26 @@ def group_factors(point):
         for key in PARAM_GROUPS.get(name, (name,)):
             factors[key] = factors.get(key, 1.0) * v
     return factors
+
+
+def wall_mu(path=AC10):
+    """The one friction coefficient of a parameter file's wall laws (the plate's by default,
+    the decks' -var plate_mu); InputError if its wall blocks differ or there is none."""
+    mus, block = set(), ""
+    try:
+        lines = open(path).readlines()
+    except OSError as e:
+        raise InputError(f"{path}: cannot read the parameter file ({e.strerror})")
+    for line in lines:
+        tok = line.partition("#")[0].split()
+        if tok and tok[0] in ("material", "linear", "vepd", "wall", "end"):
+            block = tok[0]
+        elif tok and block == "wall" and tok[0] == "mu":
+            mus.update(_numbers(tok[1:]))
+    if len(mus) != 1:
+        raise InputError(f"{path}: its wall laws have {'no mu' if not mus else 'the mu values ' + str(sorted(mus))}, "
+                         f"not one (a factor on the plate's friction needs one)")
+    return mus.pop()
 
 
 def scaled_params(factors, path=AC10):

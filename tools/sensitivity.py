@@ -4,7 +4,7 @@ unconfined time to 20 mm and the confined rut depth at the end (600 s), to facto
 groups of contact parameters and on the load, on the same random structures at every
 level, so that each effect comes with an interval over the structures.
 
-  sensitivity.py --study DIR [--seeds "1 2 3"] [--params strength,softening,E0,maxwell,T,B,friction,load]
+  sensitivity.py --study DIR [--seeds "1 2 3"] [--params strength,softening,E0,maxwell,T,B,plate_friction,load]
                  [--levels 0.8,1.2] [--scenes unconfined,confined] [--jobs 2] [--plan] [--post-only]
                  [--lmp PATH] [--out DIR/sensitivity]
 
@@ -40,9 +40,12 @@ import numpy as np
 import asphalt_io
 
 ROOT = asphalt_io.ROOT
-PARAMS = ("strength", "softening", "E0", "maxwell", "T", "B", "friction", "load")
+PARAMS = ("strength", "softening", "E0", "maxwell", "T", "B", "plate_friction", "load")
 LABELS = {"strength": "C0, σ0ᵗ", "softening": "u_c", "E0": "E_f⁰", "maxwell": "E_km", "T": "T", "B": "B",
-          "friction": "plate/wall μ", "load": "load"}
+          "friction": "plate, wall and wheel μ", "plate_friction": "plate μ", "load": "load"}
+# factors on a deck variable, not on the parameter file: the load, the plate's friction
+# (-var plate_mu = the level x the file's wall mu; the walls and the wheel keep theirs)
+DECK_PARAMS = ("load", "plate_friction")
 
 
 def settings_of(study):
@@ -79,6 +82,8 @@ def t95(n):
 def command(a, st, scene, seed, param, level, prefix, pfile):
     v = {"time": st["time"], "mscale": st["mscale"], "load": st["load"] * (level if param == "load" else 1.0),
          "every": "2000"}
+    if param == "plate_friction":
+        v["plate_mu"] = repr(level * asphalt_io.wall_mu())
     if pfile:
         v["params"] = pfile
     if scene == "unconfined":
@@ -105,8 +110,10 @@ def main(argv=None):
     seeds = [int(s) for s in a.seeds.split()]
     params = [x for x in a.params.split(",") if x]
     for x in params:
-        if x != "load":
+        if x not in DECK_PARAMS:
             asphalt_io.group_factors({x: 1.0})     # an unknown name is refused here
+    if "plate_friction" in params:
+        asphalt_io.wall_mu()                        # one wall mu to scale
     levels = [float(x) for x in a.levels.split(",")]
     scenes = [x for x in a.scenes.split(",") if x]
     for s in scenes:
@@ -130,7 +137,7 @@ def main(argv=None):
     for x in params:
         for lv in levels:
             pfile = None
-            if x != "load":
+            if x not in DECK_PARAMS:
                 pfile = os.path.join(out, "params", f"{x}_{lv:g}.vepd")
                 with open(pfile, "w") as f:
                     f.write(asphalt_io.scaled_params(asphalt_io.group_factors({x: lv})))

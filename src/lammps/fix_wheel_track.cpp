@@ -178,8 +178,15 @@ void FixWheelTrack::init_walls()
                "<material for each atom type> ...') when pair_style gran/vepd is not active");
   if (s.section) s.thickness = domain->zprd;    // the load and forces per unit thickness of the slice
   walls.clear();
-  for (int t = 0; t < (int) laws.size(); t++)
+  plate_walls.clear();
+  for (int t = 0; t < (int) laws.size(); t++) {
     walls.emplace_back(vepd::Contact::WALL, domain->dimension, t, laws[t], nullptr, update->dt, s.thickness);
+    if (s.plate_mu >= 0.0) {    // keyword plate/mu: the plate's own friction, the wall law otherwise
+      vepd::LinearParams plate = laws[t];
+      plate.mu = s.plate_mu;
+      plate_walls.emplace_back(vepd::Contact::WALL, domain->dimension, t, plate, nullptr, update->dt, s.thickness);
+    }
+  }
 }
 
 /* The rig's geometry from the keywords and, where not given, from the group's atoms. */
@@ -313,8 +320,10 @@ template <int DIM, int NS> void FixWheelTrack::contacts(bool update_history)
         for (int k = 0; k < NH; k++) hist[i][k] = 0.0;
       continue;
     }
-    const vepd::Contact &wall = walls[type[i] - 1];
+    const vepd::Contact &wall_law = walls[type[i] - 1];
     for (int s = 0; s < NS; s++) {
+      const vepd::Contact &wall =
+          (s == rig::PLATE && !plate_walls.empty()) ? plate_walls[type[i] - 1] : wall_law;
       double *const h = hist[i] + s * (NH / NS);
       rig::SurfaceContact sc;
       if (!rig.active(s) || !surf[s]->contact(x[i], R, sc)) {

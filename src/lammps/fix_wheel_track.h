@@ -40,6 +40,7 @@ class FixWheelTrack : public Fix {
   std::vector<std::string> type_material;    // 1..ntypes, from the file arguments if given
   std::vector<vepd::LinearParams> file_walls;    // their wall laws (checked against the pair's)
   std::vector<vepd::Contact> walls;          // one WALL contact per atom type (index type - 1)
+  std::vector<vepd::Contact> plate_walls;    // the same with keyword plate/mu's friction (empty: walls')
   bool warned_full;
   double wheel_clear;      // lowest wheel bottom that clears every particle (first set-up)
   bigint gauge_step;

@@ -28,13 +28,18 @@ std::string carries(const WheelTrack& r) {
   return g(F, 6) + " N of the load " + g(st.load.load, 6) + " N";
 }
 
+// keyword plate/mu: said where the plate is (without it the plate has the wall laws')
+static std::string plate_friction(const RigSettings& st) {
+  return st.plate_mu >= 0.0 ? " (friction coefficient " + g(st.plate_mu, 6) + ", plate/mu)" : std::string();
+}
+
 std::string describe(const RigSettings& st, const RigGeometry& geo, double wheel_y) {
   const LoadSettings& L = st.load;
   if (st.dim == 3)
     return std::string("fix wheel/track: 3D ") + (st.confined ? "confined" : "unconfined") +
            " rig, rolling wheel: sample x [" + g(geo.sample_xlo, 6) + ", " + g(geo.sample_xhi, 6) + "] z [" +
            g(geo.sample_zlo, 6) + ", " + g(geo.sample_zhi, 6) + "] top y " + g(geo.sample_ytop, 6) + "; plate y " +
-           g(geo.plate_y, 6) + "; end walls at z " + g(geo.sample_zlo, 6) + " and " + g(geo.sample_zhi, 6) +
+           g(geo.plate_y, 6) + plate_friction(st) + "; end walls at z " + g(geo.sample_zlo, 6) + " and " + g(geo.sample_zhi, 6) +
            (st.confined ? "; side walls at x " + g(geo.wall_xlo, 6) + " and " + g(geo.wall_xhi, 6) : std::string()) +
            "; wheel radius " + g(geo.wheel_r, 6) + ", x [" + g(geo.wheel_x0(), 6) + ", " + g(geo.wheel_x1(), 6) +
            "], bottom y " + g(wheel_y, 6) + ", stroke " + g(geo.travel, 6) + " m about z " + g(geo.wheel_zmid, 6) +
@@ -46,7 +51,7 @@ std::string describe(const RigSettings& st, const RigGeometry& geo, double wheel
          (L.cyclic ? "cyclic" : "static") + (L.cyclic ? (L.haversine ? " (haversine pulses)" : " (square pulses)") : "") +
          " loading: sample x [" + g(geo.sample_xlo, 6) + ", " + g(geo.sample_xhi, 6) + "] top y " +
          g(geo.sample_ytop, 6) + "; plate y " + g(geo.plate_y, 6) + ", x [" + g(geo.plate_xlo, 6) + ", " +
-         g(geo.plate_xhi, 6) + "]" +
+         g(geo.plate_xhi, 6) + "]" + plate_friction(st) +
          (st.confined ? "; walls at x " + g(geo.wall_xlo, 6) + " and " + g(geo.wall_xhi, 6) : std::string()) +
          "; wheel x [" + g(geo.wheel_x0(), 6) + ", " + g(geo.wheel_x1(), 6) + "], bottom y " + g(wheel_y, 6) +
          ", height " + g(geo.wheel_h, 6) + "; load " + g(L.load, 6) + " N/m; gauges at y " + g(geo.gauge_y, 6) +

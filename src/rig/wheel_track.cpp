@@ -115,6 +115,10 @@ Keywords wheel_track_keywords(RigSettings& s) {
   k.add("wheel/inertia", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.wheel_inertia = positive(k, "wheel/inertia", v[0], " (kg m^2)"); });
   k.add("section", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.section = k.choice("section", v[0], {"no", "yes"}) == 1; });
   k.add("full/wait", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.load.full_wait = positive(k, "full/wait", v[0]); });
+  k.add("plate/mu", 1, [&s](const Keywords& k, const Keywords::Values& v) {
+    s.plate_mu = k.number("plate/mu", v[0]);
+    if (!(s.plate_mu >= 0.0)) k.fail("plate/mu = " + g6(s.plate_mu) + " must be >= 0 (the plate's Coulomb friction coefficient)");
+  });
   k.add("pulse", 1, [&s](const Keywords& k, const Keywords::Values& v) { s.load.haversine = k.choice("pulse", v[0], {"square", "haversine"}) == 1; });
   return k;
 }

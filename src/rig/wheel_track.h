@@ -49,6 +49,7 @@ struct RigSettings {
   // wheel of inertia I (kg m^2) about its axle turned by its contacts' torque
   bool free_spin = false, user_spin = false;
   double wheel_inertia = 0.0;
+  double plate_mu = -1.0;     // the plate's friction coefficient for every material (< 0: each wall law's mu)
   // geometry keywords (unset: from the atoms at the first set-up)
   Optional sample[3], plate_y, plate_w, walls[2], wheel_x, wheel_y, gauge_y;
   bool any_geometry() const;

@@ -166,6 +166,7 @@ deck_check(wheel.thickness check_wheel.py thickness)
 deck_check(wheel.cyclic check_wheel.py cyclic)
 deck_check(wheel.haversine check_wheel.py haversine)
 deck_check(wheel.corner check_wheel.py corner)
+deck_check(wheel.plate_mu check_wheel.py plate_mu)
 deck_check(wheel.corner_thickness check_wheel.py corner_thickness)
 deck_check(wheel.start check_wheel.py start)
 deck_check(wheel.inside check_wheel.py inside)
@@ -299,6 +300,7 @@ set_tests_properties(scene.error.output_folder PROPERTIES LABELS "error"
 set(RELIABILITY_TESTS)
 deck_error(damping.error.second_fix in.damping_error "ERROR: Fix damping/cundall: fix d2 \\(damping/cundall/asphalt\\) damps 1 atom\\(s\\) that fix d \\(damping/cundall\\) damps too" -var case 8)
 deck_error(damping.separate_groups in.damping_error "damping: two fixes on separate atoms run" -var case 9)
+deck_error(wheel.error.plate_mu in.wheel_error "ERROR: Fix wheel/track: plate/mu = -0.1 must be >= 0 \\(the plate's Coulomb friction coefficient\\)" ${WHEEL_ERR} -var case 27)
 deck_error(wheel.error.second_rig in.wheel_error "ERROR: Fix wheel/track: fix rig2 is a second wheel/track rig \\(this one is fix rig\\)" ${WHEEL_ERR} -var case 26)
 list(APPEND RELIABILITY_TESTS damping.error.second_fix damping.separate_groups wheel.error.second_rig)
 # the scene decks' -var checks at the top of examples/common/wheel_tracking.in: the
@@ -331,6 +333,8 @@ scene_var_error(pulse_name pulse sine "ERROR: pulse = sine must be haversine or 
 scene_var_error(resume_name resume maybe "ERROR: resume = maybe must be yes or no \\(-var resume\\)")
 scene_var_error(remass_name remass maybe "ERROR: remass = maybe must be yes or no \\(-var remass\\)")
 scene_var_error(remass_fresh remass yes "ERROR: remass = yes is for a resumed run \\(-var resume yes\\)")
+scene_var_error(plate_mu_negative plate_mu -0.2 "ERROR: plate_mu = -0.2 must be >= 0, or -1 for the wall laws mu of the parameter file \\(-var plate_mu: the friction coefficient of the plate")
+scene_var_error(plate_mu_given plate_mu 0.1 "plate y [^;]* \\(friction coefficient 0.1, plate/mu\\)" -var time 0)
 scene_var_error(dtfrac_above_one dtfrac 2 "WARNING: dtfrac = 2 is above 1" -var time 0
                 -var prefix ${CMAKE_CURRENT_BINARY_DIR}/dtfrac_above_one)
 # check_reliability.py's cases: the end-of-run report once and in order with stdout a

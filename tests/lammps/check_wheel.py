@@ -504,6 +504,31 @@ def restart(args, c):
     ref.cleanup()
 
 
+def plate_mu(args, c):
+    """Keyword plate/mu (in.plate_mu): a disk sliding on the plate has its friction capped
+    at plate/mu Fn, one sliding under the wheel at the wall law's mu Fn; plate/mu 0: no
+    friction on the plate at all."""
+    R, dt, E, kr, mu = 0.002, 1.0e-5, 1.0e5, 2.4, 0.5
+    kn = kn_wall(E, R)
+    kt = kn / kr
+    fn = kn * 0.0002
+    pfile = os.path.join(lmptest.HERE, "param_files", "linear_only.vepd")
+    for pmu in (0.1, 0.0):
+        r = lmptest.Run(args, "in.plate_mu", variables={"pfile": pfile, "pmu": pmu}).require_ok()
+        d = r.table("plate_mu.dat").rows()
+        c.true(f"plate/mu {pmu}: rows ({len(d)})", len(d) == 61)
+        for row in d:
+            s = int(row["step"])
+            c.close(f"plate/mu {pmu}, step {s}: the plate's normal force", row["fy1"], fn, rtol=1e-9)
+            c.close(f"plate/mu {pmu}, step {s}: the plate's friction, capped at plate/mu Fn", row["fx1"],
+                    -min(kt * s * dt, pmu * fn), rtol=1e-9, atol=1e-12)
+            c.close(f"plate/mu {pmu}, step {s}: the wheel's friction, capped at the wall law's mu Fn", row["fx2"],
+                    -min(kt * s * dt, mu * fn), rtol=1e-9, atol=1e-12)
+        c.true(f"plate/mu {pmu}: both slide by the end, at their own caps",
+               abs(abs(d[-1]["fx1"]) - pmu * fn) <= 1e-9 * fn and abs(abs(d[-1]["fx2"]) - mu * fn) <= 1e-9 * fn)
+        r.cleanup()
+
+
 def lammps_warnings(stdout):
     """The WARNING lines of a run, but LAMMPS 2025's own about a deck without time
     integration (in.wheel_pair has none on purpose)."""
@@ -573,6 +598,7 @@ CASES = {
     "mpi": mpi,
     "restart": restart,
     "slide_restart": slide_restart,
+    "plate_mu": plate_mu,
 }
 
 if __name__ == "__main__":

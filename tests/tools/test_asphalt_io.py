@@ -228,5 +228,15 @@ try:
 except asphalt_io.InputError as e:
     check(f"scaled_params refuses a key the file does not have ({e})", "no vepd:nothing to scale" in str(e))
 
+# the wall laws' one friction coefficient (the plate's, for tools/sensitivity.py)
+check(f"wall_mu of AC10: 0.2 ({asphalt_io.wall_mu()})", asphalt_io.wall_mu() == 0.2)
+two = os.path.join(work, "two_mu.vepd")
+with open(two, "w") as f:
+    f.write(open(asphalt_io.AC10).read().replace("mu      0.2", "mu      0.3", 1))
+try:
+    asphalt_io.wall_mu(two)
+    check("wall_mu refuses wall laws of two friction coefficients", False)
+except asphalt_io.InputError as e:
+    check(f"wall_mu refuses wall laws of two friction coefficients ({e})", "the mu values [0.2, 0.3]" in str(e))
 shutil.rmtree(work, ignore_errors=True)
 check.finish()

@@ -2,6 +2,7 @@
 paired effects over the structures, their Student-t intervals, a censored run marked as a
 bound, --plan's count of the runs to do, and bad input refused."""
 
+import argparse
 import json
 import os
 import subprocess
@@ -97,4 +98,11 @@ check("both censored: no effect given", rows2[1.2]["censored"] == "unknown" and 
 r = subprocess.run([sys.executable, TOOL, *args, "--params", "stiffness", "--plan"], capture_output=True, text=True)
 check(f"an unknown parameter is refused ({r.stderr.strip()[:120]})",
       r.returncode == 1 and "stiffness: not a parameter" in r.stderr and "Traceback" not in r.stderr)
+# the plate's friction: a deck variable, the level times the parameter file's wall mu
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "tools"))
+import sensitivity  # noqa: E402
+sample, v = sensitivity.command(argparse.Namespace(study=study, width="203"), {"time": 600.0, "mscale": 1e4, "load": 556.0},
+                                "confined", 1, "plate_friction", 0.8, "p", None)
+check(f"plate_friction 0.8: -var plate_mu 0.8 x the wall laws' 0.2, the parameter file untouched ({v})",
+      abs(float(v["plate_mu"]) - 0.16) < 1e-12 and "params" not in v and v["load"] == 556.0)
 sys.exit(check.finish())
