@@ -514,19 +514,28 @@ def group_factors(point):
     return factors
 
 
-def wall_mu(path=AC10):
-    """The one friction coefficient of a parameter file's wall laws (the plate's by default,
-    the decks' -var plate_mu); InputError if its wall blocks differ or there is none."""
-    mus, block = set(), ""
+def _param_lines(path):
+    """(line, block, words) of each line of a parameter file: the block that the line is in
+    (material, linear, vepd, wall; '' outside), the words before any comment."""
     try:
         lines = open(path).readlines()
     except OSError as e:
         raise InputError(f"{path}: cannot read the parameter file ({e.strerror})")
+    block, rows = "", []
     for line in lines:
         tok = line.partition("#")[0].split()
-        if tok and tok[0] in ("material", "linear", "vepd", "wall", "end"):
+        if tok and tok[0] in ("material", "linear", "vepd", "wall"):
             block = tok[0]
-        elif tok and block == "wall" and tok[0] == "mu":
+        rows.append((line, block, tok))
+    return rows
+
+
+def wall_mu(path=AC10):
+    """The one friction coefficient of a parameter file's wall laws (the plate's by default,
+    the decks' -var plate_mu); InputError if its wall blocks differ or there is none."""
+    mus = set()
+    for _, block, tok in _param_lines(path):
+        if block == "wall" and tok and tok[0] == "mu":
             mus.update(_numbers(tok[1:]))
     if len(mus) != 1:
         raise InputError(f"{path}: its wall laws have {'no mu' if not mus else 'the mu values ' + str(sorted(mus))}, "
@@ -539,15 +548,8 @@ def scaled_params(factors, path=AC10):
     {key: factor} (every value of the key in every block) or {"block:key": factor} (only
     in blocks of that kind: vepd:E_km, wall:mu).  A key that the file does not have is an
     InputError (a misspelt group would otherwise fit nothing)."""
-    out, block, used = [], "", set()
-    try:
-        lines = open(path).readlines()
-    except OSError as e:
-        raise InputError(f"{path}: cannot read the parameter file ({e.strerror})")
-    for line in lines:
-        tok = line.partition("#")[0].split()
-        if tok and tok[0] in ("material", "linear", "vepd", "wall"):
-            block = tok[0]
+    out, used = [], set()
+    for line, block, tok in _param_lines(path):
         key = None
         if tok:
             key = tok[0] if tok[0] in factors else f"{block}:{tok[0]}"
