@@ -566,6 +566,38 @@ def fmt(v):
     return f"{v:.12e}"
 
 
+def tile_along_z(types, d, P, L, K):
+    """K copies, end to end along z, of a tile of length L periodic along z (a packing's
+    spheres, z wrapped into [0, L)).  Inside, where two copies meet, the spheres touch as
+    across the tile's periodic boundary; at the two ends of the slab (z = 0 and K L) those
+    that would cross the end walls are left out, and the tile is cut where that is least.
+    Returns ids (1..N), types, diameters,
+    positions and what was done (for the report)."""
+    P = P.copy()
+    n = len(d)
+    # where to cut the periodic structure: both ends cut it at the same phase (the slab is
+    # K periods long), so the cut is placed where the plane z = const crosses the least
+    # solid (of 256 candidate planes; the spheres it crosses are those left out)
+    r0 = 0.5 * d
+    vol = r0 ** 3
+    best, cut = None, 0.0
+    for c in np.linspace(0.0, L, 256, endpoint=False):
+        dz = np.abs(np.mod(P[:, 2] - c + 0.5 * L, L) - 0.5 * L)
+        v = float(vol[dz < r0].sum())
+        if best is None or v < best:
+            best, cut = v, float(c)
+    P[:, 2] = np.mod(P[:, 2] - cut, L)
+    Pk = np.concatenate([P + np.array([0.0, 0.0, k * L]) for k in range(K)])
+    dk, tk = np.tile(d, K), np.tile(types, K)
+    z, r = Pk[:, 2], 0.5 * dk
+    keep = (z - r >= 0.0) & (z + r <= K * L)
+    # (as printed in the data file: a sphere kept must not reach past an end wall by rounding)
+    Pk = np.array([[float(fmt(v)) for v in row] for row in Pk[keep]])
+    out = {"copies": K, "tile_depth_m": L, "spheres_per_tile": n, "left_out_at_the_ends": int(n * K - keep.sum()),
+           "cut_z_m": cut}
+    return np.arange(1, int(keep.sum()) + 1), tk[keep], dk[keep], Pk, out
+
+
 def write_data(path, ids, types, d, P, args, report):
     if args.dim == 2:
         head = (f"LAMMPS data file: 2D asphalt sample, tools/make_sample.py v{VERSION}, seed {args.seed}, "
@@ -608,6 +640,12 @@ def write_report(base, rep):
     else:
         L.append(f"sample {rep['width_m'] * 1e3:g} x {rep['height_m'] * 1e3:g} mm, seed {rep['seed']}")
     L.append(f"command: {rep['command']}")
+    if rep.get("tiles"):
+        t = rep["tiles"]
+        L.append(f"tiled: {t['copies']} copies along z of a tile {t['tile_depth_m'] * 1e3:g} mm long, packed periodic "
+                 f"along z ({t['spheres_per_tile']} spheres each): the structure repeats every "
+                 f"{t['tile_depth_m'] * 1e3:g} mm along the travel; {t['left_out_at_the_ends']} spheres left out "
+                 f"where they would cross the end walls")
     L.append(f"{what}: {rep['natoms']} (type 1 aggregate {rep['counts']['aggregate']}, "
              f"type 2 mastic {rep['counts']['mastic']})")
     L.append(f"porosity: {rep['porosity']:.5f} (target {rep['target_porosity']:g}); "
@@ -662,6 +700,10 @@ def parse_args(argv):
     p.add_argument("--periodic-z", action="store_true",
                    help="3D: a slice that repeats along z (no end walls; fix wheel/track section yes): "
                         "the packing is periodic along z, and the data file is for boundary f f p")
+    p.add_argument("--tile-z", type=int, default=1, metavar="K",
+                   help="3D: pack a tile of length D/K periodic along z and lay K copies end to end (a large "
+                        "slab K times sooner; its structure repeats every D/K along the travel); the spheres "
+                        "that would cross the two end walls are left out")
     p.add_argument("--porosity", type=float, default=None,
                    help="target porosity (default: 0.12 in 2D, the seed's area porosity; 0.31 in 3D, ours: "
                         "docs/sample-generation.md)")
@@ -696,6 +738,10 @@ def parse_args(argv):
     need(a.dim == 3 or a.depth is None, "--depth is for --dim 3 (a 2D mould is W x H)")
     need(a.dim == 2 or a.depth is not None, "--dim 3 needs --depth D (the slab's length along the travel, m)")
     need(a.dim == 3 or not a.periodic_z, "--periodic-z is for --dim 3 (a slice of spheres that repeats along z)")
+    need(a.tile_z >= 1, f"--tile-z = {a.tile_z} must be a whole number >= 1")
+    need(a.dim == 3 or a.tile_z == 1, "--tile-z is for --dim 3 (copies of a periodic tile along the travel)")
+    need(not (a.periodic_z and a.tile_z > 1),
+         "--tile-z with --periodic-z: a periodic slice needs no tiles (make it with --depth D alone)")
     for k in ("width", "height", "dmin", "threshold", "density", "max_overlap", "max_overlap_all", "lam0") + \
             (("depth",) if a.dim == 3 else ()):
         v = getattr(a, k)
@@ -745,6 +791,15 @@ def main(argv=None):
                           f"(docs/sample-generation.md)")
     lmp = find_lmp(args.lmp)
     rng = random.Random(args.seed)
+    depth = args.depth
+    if args.tile_z > 1:    # the packing makes one tile, periodic along z; copies of it below
+        args.depth, args.periodic_z = depth / args.tile_z, True
+        ext = extent(args)
+        if args.depth <= 2.0 * (dmax + PAIR_SKIN):
+            raise SampleError(f"--depth {depth * 1e3:g} mm / --tile-z {args.tile_z} = {args.depth * 1e3:g} mm is too "
+                              f"short for a periodic tile: it must exceed twice a contact's reach, 2 x "
+                              f"({grad[0][0]:g} mm, the largest particle, + {PAIR_SKIN * 1e3:g} mm skin) = "
+                              f"{2e3 * (dmax + PAIR_SKIN):g} mm (use fewer tiles)")
     if args.periodic_z and args.depth <= 2.0 * (dmax + PAIR_SKIN):
         raise SampleError(f"--depth {args.depth * 1e3:g} mm is too short for a periodic slice: pair gran/vepd needs "
                           f"a periodic length above twice a contact's reach, 2 x ({grad[0][0]:g} mm, the largest "
@@ -782,7 +837,13 @@ def main(argv=None):
     axes = ("x", "y") if args.dim == 2 else ("x", "y", "z")
     P = np.array([[float(fmt(v)) for v in a[k]] for k in axes]).T
     d = np.array([float(fmt(v)) for v in d])
+    tiles = None
+    if args.tile_z > 1:
+        ids, ty, d, P, tiles = tile_along_z(ty, d, P, args.depth, args.tile_z)
+        args.depth, args.periodic_z = depth, False
     rep = analyse(ids, ty, P, d, args, bands, grad, rr, replaced, t_pack)
+    if tiles:
+        rep["tiles"] = tiles
     rep["final_ke"] = ke
     rep["total_seconds"] = time.time() - t0
     rep["note"] = note

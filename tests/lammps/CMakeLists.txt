@@ -211,7 +211,8 @@ foreach(case properties masses determinism error_monotone error_duplicate error_
              error_dmin error_below_threshold error_porosity error_porosity_packing
              error_porosity_loose error_box error_args error_gradation_file
              3d_properties 3d_error_depth 3d_error_depth_2d 3d_error_porosity 3d_error_box
-             3d_error_periodic 3d_error_periodic_2d)
+             3d_error_periodic 3d_error_periodic_2d 3d_tiles 3d_error_tiles 3d_error_tiles_periodic
+             3d_error_tiles_2d)
   deck_check(sample.${case} check_sample.py ${case} sample)
 endforeach()
 

@@ -186,6 +186,61 @@ def determinism(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
+SMALL_GRAD = "sieve_mm,passing_pct\n4.75,100\n3.35,70\n2.36,40\n"    # (tests/lammps/check_slice.py's)
+
+
+def tiles_3d(args, c):
+    """--tile-z 2: a 60 x 15 x 24 mm slab of two copies of a 12 mm tile packed periodic along
+    z: the copies repeat the tile (shifted by 12 mm), every sphere lies inside the slab with
+    its radius (the ones that would cross an end wall are left out and counted), the
+    overlaps where the copies meet stay those of the packing, and the 3D deck runs on it."""
+    work = tempfile.mkdtemp(prefix="asphalt-sample-tiles-")
+    g = os.path.join(work, "small.csv")
+    with open(g, "w") as f:
+        f.write(SMALL_GRAD)
+    W3t, H3t, D3t, L = 0.06, 0.015, 0.024, 0.012
+    out = os.path.join(work, "tiled.data")
+    r = subprocess.run([PY, TOOL, "--dim", "3", "--tile-z", "2", "--gradation", g, "--width", str(W3t), "--height",
+                        str(H3t), "--depth", str(D3t), "--porosity", "0.35", "--seed", "2", "--out", out, "--quiet",
+                        "--lmp", args.lmp], capture_output=True, text=True, timeout=300)
+    c.true(f"the tiled slab is made ({r.stderr.strip()[-300:]})", r.returncode == 0)
+    if r.returncode != 0:
+        return
+    box, rows = read_data(out)
+    with open(out[:-5] + ".report.json") as f:
+        rep = json.load(f)
+    t = rep.get("tiles", {})
+    c.true(f"the report says: 2 copies of a 12 mm tile ({t})", t.get("copies") == 2 and abs(t["tile_depth_m"] - L) < 1e-15)
+    c.true(f"box z = 0..24 mm, not periodic ({box['z']})", box["z"][0] == 0 and abs(box["z"][1] - D3t) < 1e-15 and
+           not rep.get("periodic_z"))
+    c.true(f"spheres = 2 x the tile's - those left out ({len(rows)} = 2 x {t['spheres_per_tile']} - "
+           f"{t['left_out_at_the_ends']})", len(rows) == 2 * t["spheres_per_tile"] - t["left_out_at_the_ends"] and
+           0 < t["left_out_at_the_ends"] < 0.3 * t["spheres_per_tile"])
+    out_of = [r_ for r_ in rows if r_[6] - 0.5 * r_[2] < 0 or r_[6] + 0.5 * r_[2] > D3t]
+    c.true(f"every sphere inside the slab along z with its radius ({len(out_of)} outside)", not out_of)
+    # the second copy repeats the first, 12 mm further along z (where both were kept)
+    key = {(round(x, 9), round(y, 9), round(d, 12)): z for _, _, d, _, x, y, z in rows}
+    first = [(x, y, z, d) for _, _, d, _, x, y, z in rows if z < L and z + L + 0.5 * d <= D3t]
+    same = sum(1 for x, y, z, d in first if abs(key.get((round(x, 9), round(y, 9), round(d, 12)), -1) - (z + L)) < 1e-9)
+    c.true(f"the second copy is the first shifted by 12 mm ({same} of {len(first)} found)",
+           len(first) > 100 and same == len(first))
+    c.true(f"overlaps where the copies meet as in the packing: max {rep['max_overlap_rel']:.3%} < {MAX_ALL:.0%}, "
+           f"aggregate-aggregate {rep['overlap_by_category']['aggregate-aggregate']['max_overlap_rel']:.3%} < 2 %",
+           rep["max_overlap_rel"] < MAX_ALL and rep["overlap_by_category"]["aggregate-aggregate"]["max_overlap_rel"] < 0.02)
+    with open(out[:-5] + ".report.txt") as f:
+        txt = f.read()
+    c.true("the text report says it is tiled", "tiled: 2 copies along z of a tile 12 mm long" in txt)
+    deck = os.path.join(ROOT, "examples", "confined_3d")
+    r = subprocess.run([*lmptest.shlex.split(args.lmp), "-in", "in.confined_3d", "-var", "sample", out, "-var", "time",
+                        "0.003", "-var", "travel", "0.008", "-var", "width", "0.01", "-var", "every", "100", "-var",
+                        "prefix", os.path.join(work, "run"), "-log", "none", "-screen", "none", "-nocite"],
+                       cwd=deck, capture_output=True, text=True, timeout=600)
+    c.true(f"the 3D deck takes it (the rig's start checks at the end walls pass; exit {r.returncode})",
+           r.returncode == 0 and os.path.exists(os.path.join(work, "run.rut3d.dat")))
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
 def _error(args, c, extra, message, grad_text=None):
     work = tempfile.mkdtemp(prefix="asphalt-sample-")
     extra = list(extra)
@@ -325,6 +380,12 @@ CASES = {
                                              "--depth 20 mm is too short for a periodic slice: pair gran/vepd "
                                              "needs a periodic length above twice a contact's reach, 2 x (13.2 mm"),
     "3d_error_periodic_2d": lambda a, c: _error(a, c, ["--periodic-z"], "--periodic-z is for --dim 3"),
+    "3d_tiles": tiles_3d,
+    "3d_error_tiles": lambda a, c: _error(a, c, ["--dim", "3", "--depth", "0.04", "--tile-z", "2"],
+                                          "--depth 40 mm / --tile-z 2 = 20 mm is too short for a periodic tile"),
+    "3d_error_tiles_periodic": lambda a, c: _error(a, c, ["--dim", "3", "--depth", "0.06", "--tile-z", "2",
+                                                          "--periodic-z"], "--tile-z with --periodic-z"),
+    "3d_error_tiles_2d": lambda a, c: _error(a, c, ["--tile-z", "2"], "--tile-z is for --dim 3"),
 
     "properties": properties,
     "masses": masses,
