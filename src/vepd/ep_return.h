@@ -369,10 +369,14 @@ inline EpResult ep_return(const EpConst& c, double k, double ks, double en_tr, d
         R.iters++;
         for (int it = 0;; ++it) {
           if (std::fabs(o.r) <= ftol) return finish(o, P1.inner);
-          if (o.r > 0.0) slo = sp, rlo = o.r; else shi = sp, rhi = o.r, hi_known = true;
+          if (o.r > 0.0) slo = sp, rlo = o.r;
+          else if (o.r <= 0.0) shi = sp, rhi = o.r, hi_known = true;
+          else break;  // (a NaN residual: the bracketed solve on what is known)
           const double d = o.r / o.dr;
           const SPoint sn{sp.s - d, sp.oms + d};  // both parts: e_n = en0 (1 - s) keeps its precision near 0
-          if (it == 5 || !(sn.s > slo.s && sn.s < shi.s)) break;
+          // inside the bracket in both parts (each rounded on its own: near s = 1 only
+          // 1 - s resolves the points, and it must stay > 0, the tension side)
+          if (it == 5 || !(sn.s > slo.s && sn.s < shi.s && sn.oms > shi.oms && sn.oms < slo.oms)) break;
           sp = sn;
           o = P1.at_s(sp);
           R.iters++;
@@ -426,14 +430,17 @@ inline EpResult ep_return(const EpConst& c, double k, double ks, double en_tr, d
       R.iters++;
       for (int it = 0;; ++it) {
         if (std::fabs(o.r) <= ftol) return finish(o, P2.inner);
-        if (o.r > 0.0) wlo = w, rlo = o.r; else whi = w, rhi = o.r;
+        if (o.r > 0.0) wlo = w, rlo = o.r;
+        else if (o.r <= 0.0) whi = w, rhi = o.r;
+        else break;  // (a NaN residual: the bracket search)
         const double wn = w - o.r / o.dr;
-        if (it == 5 || !(wn > wlo && wn < whi)) break;
+        // (and not far beyond W, where k e_n could overflow: the bracket search then)
+        if (it == 5 || !(wn > wlo && wn < whi && wn < 1e8 * W)) break;
         w = wn;
         o = P2.at_w(w);
         R.iters++;
       }
-      if (whi < std::numeric_limits<double>::infinity()) {  // w/W = s/(1-s)
+      if (whi < std::numeric_limits<double>::infinity() && whi > wlo) {  // w/W = s/(1-s)
         auto S = bracket_solve(P2, pt(wlo / W), pt(whi / W), rlo, rhi, ftol, c.maxit);
         R.iters += S.iters;
         R.converged = S.converged;
