@@ -1,8 +1,11 @@
 #!/bin/bash
 # A batch script for the full-size confined 3D test on a cluster (Slurm; issue 19).
-# The slab (305 x 50 x 305 mm, about 3.5e5 spheres) is generated once, on one core, and
-# kept outside git (about 3 h on one core here, our estimate):
-#   tools/make_sample.py --dim 3 --width 0.305 --height 0.05 --depth 0.305 --seed 1 \
+# The slab (305 x 50 x 305 mm, about 3.5e5 spheres) is generated once and kept outside
+# git: packed whole (about 10 h on one core here, our estimate) or as eight 38 mm tiles
+# packed periodic along z and laid end to end (--tile-z 8: its structure then repeats
+# every 38 mm along the travel; docs/sample-generation.md), on 2 ranks with
+# --lmp "mpirun -np 2 build/lmp":
+#   tools/make_sample.py --dim 3 --width 0.305 --height 0.05 --depth 0.305 --seed 1 [--tile-z 8] \
 #       --out examples/sample/slab_305x50x305_s1.data
 # The build: the plugin against the cluster's LAMMPS (README, "LAMMPS versions, the
 # plugin, clusters"), or this project's lmp.  Passes per hour at 16-256 ranks, projected
