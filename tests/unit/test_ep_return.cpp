@@ -261,6 +261,46 @@ TEST(DilatantReturn, NearFullDamageAtTheNormalKinkEndsOnTheSurface) {
   EXPECT_GT(deep, 200);  // the regime of the finding is really exercised
 }
 
+// The Newton start of phase 1 (tension trials): a root placed next to the kink of the
+// normal law, at e_n = eps e_n^tr with eps from 1e-12 down to 1e-16 (q_tr solved from Eq. 14 at that
+// end state, D-free in phase 1), is found there, on the tension side (e_n >= 0: near
+// s = 1 only 1 - s resolves the points), and on the surface.
+TEST(DilatantReturn, TensionRootNextToTheKinkIsFoundOnTheTensionSide) {
+  std::mt19937_64 rng(20261222);
+  std::uniform_real_distribution<double> U(0, 1);
+  const VepdParams p = dilatant();
+  const BondLaw law(p, 2, 1e-3);
+  const EpConst& c = law.ep_;
+  const double k = p.E0 / kL, ks = k / p.k_ratio, ey = p.sigma0t / k;
+  int n = 0, below = 0;
+  double worst_pos = 0, worst_r = 0;
+  // (eps in 1e-16 ... 1e-12, where the first version of the Newton start ended about 1 in
+  // 1000 returns at e_n < 0, measured on the same draws with Table 2 values)
+  for (int it = 0; it < 20000; ++it) {
+    const double eps = std::pow(10.0, -16.0 + 4.0 * U(rng)), en_tr = (0.05 + 0.9 * U(rng)) * ey;
+    const double xi0 = 20.0 * U(rng) * U(rng);
+    // the end state of phase 1 at s = 1 - eps (p = k e_n, u = e_n^tr - e_n): Eq. 16 gives
+    // x = u / (tp (C0 - tp p)); r(p, Q) = 0 gives the effective shear Q; Q = ks q_tr / (1 + x ks)
+    const double en = eps * en_tr, pe = k * en, u = en_tr * (1.0 - eps);
+    const double x = u / (c.tp * (c.C0 - c.tp * pe));
+    const double sB = c.C0 - pe * c.t, Q = std::sqrt(sB * sB - c.c0t * c.c0t) / c.beta;
+    const double q_tr = Q * (1.0 + x * ks) / ks;
+    const EpResult R = ep_return(c, k, ks, en_tr, q_tr, xi0);
+    ASSERT_TRUE(R.ok) << it;
+    ASSERT_EQ(R.kind, EpKind::Smooth) << it;
+    ++n;
+    if (R.en < 0.0) ++below;
+    worst_pos = std::max(worst_pos, std::fabs(R.en - en) / en_tr);
+    const double y = std::exp(-R.xi), sn = R.en > 0 ? k * y * R.en : k * R.en;
+    worst_r = std::max(worst_r, std::fabs(yield_residual(c, sn, ks * y * R.q, y)));
+  }
+  std::printf("roots next to the kink: %d returns, %d on the compression side, |e_n - eps e_n^tr| / e_n^tr <= %.3g, "
+              "|r| <= %.3g\n", n, below, worst_pos, worst_r);
+  EXPECT_EQ(below, 0);
+  EXPECT_LT(worst_pos, 1e-10);
+  EXPECT_LT(worst_r, 2 * c.rtol);
+}
+
 // Review finding 6: beyond the apex the residual is continued linearly with the
 // one-sided slope at sigma_n = b, so it is C^1 there (value and both partial derivatives).
 TEST(YieldResidual, ContinuationBeyondTheApexIsC1AndPositive) {
