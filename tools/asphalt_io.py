@@ -460,6 +460,9 @@ def run_deck(lmp, scene, sample, prefix, variables, restart=200000, keep_restart
     import json
     import subprocess
     import time
+    prefix = os.path.abspath(prefix)    # (lmp runs in examples/SCENE)
+    if not os.path.isdir(os.path.dirname(prefix)):
+        raise InputError(f"{prefix}: the output folder {os.path.dirname(prefix)} does not exist (create it first)")
     if run_done(prefix):
         return 0
     seg_path = prefix + ".segments.json"

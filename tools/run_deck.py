@@ -4,11 +4,20 @@
   run_deck.py --lmp LMP --scene SCENE --sample FILE --prefix PREFIX [--restart 200000]
               [--keep-restarts] [-var NAME VALUE ...]
 
-Runs examples/SCENE/in.SCENE with the sample, PREFIX and the -var pairs, writing restart
-files every --restart steps.  Run again after an interruption (a killed job, a machine
-that went down), it goes on from the latest restart file (-var resume yes); a finished
-run (its log says so) is not run again.  PREFIX.wall: the run's cost in wall seconds
-without the work done twice (asphalt_io.run_deck).  Exit status: the run's."""
+Runs examples/SCENE/in.SCENE (a wheel-tracking deck: confined, unconfined, confined_254,
+unconfined_254, confined_3d, unconfined_3d, slice_3d) with the sample, PREFIX (a path; a
+relative one is taken from the current folder) and the -var pairs, writing restart files
+every --restart steps (a multiple of the deck's -var every).  Run again after an
+interruption (a killed job, a machine that went down), it goes on from the latest
+restart file (-var resume yes); a finished run (PREFIX.log says so) is not run again,
+whatever the other options say: use another PREFIX for other settings.
+
+Writes, besides the deck's own outputs (PREFIX.log, PREFIX.rut.dat, ...): PREFIX.out
+(lmp's screen output, appended by each part), PREFIX.segments.json (each part's start,
+end, CPU time, whether it was resumed or interrupted), PREFIX.wall and PREFIX.cpu (the
+run's cost in wall and CPU seconds without the work done twice: an interrupted part
+counts up to its last restart file).  At the end only the last restart file is kept
+(--keep-restarts: all).  Exit status: the run's (asphalt_io.run_deck)."""
 import argparse
 import os
 import shutil
@@ -17,10 +26,11 @@ import sys
 import asphalt_io
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENES = ("confined", "unconfined", "confined_254", "unconfined_254", "confined_3d", "unconfined_3d", "slice_3d")
 
 
 def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--lmp", required=True)
     p.add_argument("--scene", required=True)
     p.add_argument("--sample", required=True)
@@ -37,14 +47,26 @@ def main(argv=None):
         raise asphalt_io.InputError(f"--lmp {a.lmp}: no such program (the path of lmp, e.g. build/lmp)")
     if not os.path.exists(a.sample):
         raise asphalt_io.InputError(f"--sample {a.sample}: no such file (make one with tools/make_sample.py)")
-    if not os.path.isfile(os.path.join(ROOT, "examples", a.scene, f"in.{a.scene}")):
-        raise asphalt_io.InputError(f"--scene {a.scene}: no examples/{a.scene}/in.{a.scene}")
+    if a.scene not in SCENES:
+        raise asphalt_io.InputError(f"--scene {a.scene}: not a wheel-tracking deck (one of {', '.join(SCENES)})")
     names = [n for n, _ in a.var]
-    for n in ("sample", "prefix", "restart", "resume"):
+    for n in ("sample", "prefix", "restart"):
         if n in names:
-            raise asphalt_io.InputError(f"-var {n}: set by run_deck.py itself (use --{n} or leave it out)")
-    return asphalt_io.run_deck(a.lmp, a.scene, a.sample, a.prefix, dict(a.var), restart=a.restart,
-                               keep_restarts=a.keep_restarts, root=ROOT)
+            raise asphalt_io.InputError(f"-var {n}: set by run_deck.py itself (use --{n})")
+    if "resume" in names:
+        raise asphalt_io.InputError("-var resume: set by run_deck.py itself (it resumes an interrupted run on its "
+                                    "own; leave it out)")
+    prefix = os.path.abspath(a.prefix)
+    if asphalt_io.run_done(prefix):
+        print(f"run_deck.py: {prefix} finished already ({prefix}.log says so): not run again (another --prefix "
+              f"for other settings)", file=sys.stderr)
+        return 0
+    rc = asphalt_io.run_deck(a.lmp, a.scene, a.sample, prefix, dict(a.var), restart=a.restart,
+                             keep_restarts=a.keep_restarts, root=ROOT)
+    if rc != 0:
+        print(f"run_deck.py: {os.path.basename(prefix)}: lmp exited with status {rc} (its messages: {prefix}.log and "
+              f"{prefix}.out); the same command goes on from the latest restart file", file=sys.stderr)
+    return rc
 
 
 if __name__ == "__main__":

@@ -272,6 +272,31 @@ def resume(args, c):
         refused = open(os.path.join(work, "parts.log")).read()
     c.true("a resumed run to a time before its restart file's is refused",
            "ERROR: -var time 0.01 is before the loading time of the restart file" in refused)
+    # tools/run_deck.py on the 3D deck: killed after a restart file, the same command goes
+    # on and finishes (the deck keeps its own PREFIX.log, so the resumed part's end line is
+    # there), with the uninterrupted run's rows
+    import signal
+    import time as clock
+    rd = os.path.join(work, "rd")
+    cmd = [sys.executable, os.path.join(ROOT, "tools", "run_deck.py"), "--lmp", lmptest.shlex.split(args.lmp)[0],
+           "--scene", "confined_3d", "--sample", slab, "--prefix", rd, "--restart", "500", "-var", "time", "0.06",
+           "-var", "travel", str(TRAVEL), "-var", "width", str(WIDTH), "-var", "cpm", str(CPM), "-var", "every", "100"]
+    job = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = clock.time() + 300
+    while clock.time() < deadline and job.poll() is None and len(asphalt_io.restart_files(rd)) < 2:
+        clock.sleep(0.05)
+    killed = job.poll() is None
+    if killed:
+        os.killpg(job.pid, signal.SIGKILL)
+    job.wait()
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    c.true(f"run_deck.py on the 3D deck: killed after a restart file ({killed}), the same command finishes "
+           f"({r.stderr.strip()[-200:]})", killed and r.returncode == 0 and asphalt_io.run_done(rd))
+    d = asphalt_io.read_table(rd + ".rut3d.dat", arrays=False)
+    c.true("its rows are the uninterrupted run's steps", d["step"] == a["step"])
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    c.true(f"and a third call says it is finished ({r.stderr.strip()[-160:]})",
+           r.returncode == 0 and "finished already" in r.stderr)
     if not args.keep:
         shutil.rmtree(work, ignore_errors=True)
 

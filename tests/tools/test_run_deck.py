@@ -90,9 +90,22 @@ stamp = os.path.getmtime(cut + ".log")
 rc = subprocess.run(cmd("cut"), capture_output=True, text=True).returncode
 check("a finished run is not run again", rc == 0 and os.path.getmtime(cut + ".log") == stamp)
 
+r = subprocess.run(cmd("cut"), capture_output=True, text=True)
+check(f"and says so ({r.stderr.strip()[-160:]})", "finished already" in r.stderr)
+
+# a relative --prefix is taken from the caller's folder (lmp runs in examples/SCENE)
+rel = subprocess.run([sys.executable, TOOL, "--lmp", lmp, "--scene", "unconfined", "--sample", SAMPLE, "--prefix",
+                      "relrun", "-var", "time", "1", "-var", "every", "2000"], capture_output=True, text=True, cwd=work)
+check(f"a relative --prefix writes in the caller's folder ({rel.stderr.strip()[-160:]})",
+      rel.returncode == 0 and asphalt_io.run_done(os.path.join(work, "relrun")) and
+      os.path.exists(os.path.join(work, "relrun.rut.dat")))
+r = subprocess.run(cmd("nofolder/x"), capture_output=True, text=True)
+check(f"a --prefix in a folder that does not exist is refused ({r.stderr.strip()[-160:]})",
+      r.returncode == 1 and "does not exist" in r.stderr and "Traceback" not in r.stderr)
+
 for bad, msg in ((["-var", "resume", "yes"], "-var resume: set by run_deck.py itself"),
                  (["--restart", "0"], "--restart 0: the steps between restart files must be 1 or more"),
-                 (["--scene", "nowhere"], "--scene nowhere: no examples/nowhere/in.nowhere")):
+                 (["--scene", "nowhere"], "--scene nowhere: not a wheel-tracking deck")):
     r = subprocess.run(cmd("bad", *bad), capture_output=True, text=True)
     check(f"refused: {' '.join(bad)} ({r.stderr.strip()[-160:]})", r.returncode == 1 and msg in r.stderr)
 sys.exit(check.finish())
