@@ -26,7 +26,12 @@
   scaled_params(factors, path=AC10)        a parameter file (potentials/) with values multiplied
                                            (the stability suite, tools/calibrate.py)
   standard_results(cycles, rut, height)    EN 12697-22's WTS and PRD of a rut-depth record
-                                           (tools/plot_rutting_3d.py, tools/study_tables.py)
+                                           (tools/plot_rutting_3d.py, tools/study_tables.py,
+                                           tools/standard_results.py)
+  data_box(path)                           the box of a LAMMPS data file (a sample's mould)
+  first_crossing(t, y, level)              the first time y reaches level (interpolated)
+  middle_readings(table)                   a 3D run's middle-station readings, one per pass
+                                           over it: (cycles, rut depth)
   frame_time(step, dump_time, rut_path)    a dump frame's time in seconds for a title: the
                                            loading time from PREFIX.rut.dat, else the dump's
                                            own (simulated) time
@@ -35,6 +40,8 @@
   run_done(prefix), deck_command(...)      a run finished (its log); a deck's command line
   run_deck(lmp, scene, sample, prefix, v)  one run that goes on from its latest restart file
                                            after an interruption; PREFIX.wall: its cost
+  extension(prefix, v)                     why a finished run would be extended to v's time
+                                           (None: it is not)
 
 A table's column names are those of its header: the last comment line ('# name name
 ...') before the first row, or, in a file without comment lines there, a first line of
@@ -45,6 +52,7 @@ script's folder on its path); the tests find it through PYTHONPATH (set by CTest
 Standard library only, numpy when arrays are asked for."""
 
 import argparse
+import math
 import os
 import sys
 from collections import namedtuple
@@ -416,12 +424,37 @@ PARAM_BLOCKS = ("linear", "vepd", "wall")
 def run_done(prefix):
     """Whether the wheel-tracking run PREFIX finished: its log PREFIX.log has the decks'
     last line ('wheel-tracking run done: ...'; not a run that is going on, stopped or
-    failed)."""
+    failed) after the last part that read a restart file (a run extended to a later time
+    has the first part's line before it)."""
     try:
         with open(prefix + ".log", errors="replace") as f:
-            return "wheel-tracking run done" in f.read()
+            log = f.read()
     except OSError:
         return False
+    return log.rfind("wheel-tracking run done") > log.rfind("Reading restart file")
+
+
+def extension(prefix, variables):
+    """Why a finished run PREFIX would go on with these deck variables (-var time later
+    than where it ended, and not stopped by the stop_rut it asks for at or after its
+    stop_after), or None: the end of its PREFIX.rut.dat (or .rut3d.dat) against them."""
+    if "time" not in variables:
+        return None
+    table = prefix + ".rut.dat" if os.path.exists(prefix + ".rut.dat") else prefix + ".rut3d.dat"
+    try:
+        d = read_table(table, need=("t", "rut_contact"), arrays=False)
+    except (InputError, OSError):
+        return None
+    t_end, rut_end = d["t"][-1], d["rut_contact"][-1]
+    want = float(variables["time"])
+    stop_rut, stop_after = float(variables.get("stop_rut", 0)), float(variables.get("stop_after", 0))
+    if stop_rut > 0 and rut_end > stop_rut and t_end >= stop_after:
+        return None
+    # (a finished run's last row is within one output interval of its -var time)
+    step = d["t"][-1] - d["t"][-2] if len(d["t"]) > 1 else 0.0
+    if want <= t_end + step + 1e-9 * max(1.0, want):
+        return None
+    return f"it ended at {t_end:.6g} s of loading (rut depth {1e3 * rut_end:.4g} mm), -var time asks for {want:g} s"
 
 
 def deck_command(lmp, scene, sample, prefix, variables, log=True):
@@ -456,6 +489,9 @@ def run_deck(lmp, scene, sample, prefix, variables, restart=200000, keep_restart
     parts); PREFIX.cpu the same in lmp's CPU seconds (a part's own, which a paused run
     (SIGSTOP) does not inflate; an interrupted part counts its wall time up to its last
     restart file, the best known).  At the end only the last restart file is kept (keep_restarts: all).
+    A finished run whose -var time is later than where it ended, and which did not stop at
+    its stop_rut at or after its stop_after, is extended from that last restart file
+    (extension; the same load, density scaling and parameter file: _same_settings).
     Returns the exit status (0 for a finished run)."""
     import json
     import subprocess
@@ -463,11 +499,19 @@ def run_deck(lmp, scene, sample, prefix, variables, restart=200000, keep_restart
     prefix = os.path.abspath(prefix)    # (lmp runs in examples/SCENE)
     if not os.path.isdir(os.path.dirname(prefix)):
         raise InputError(f"{prefix}: the output folder {os.path.dirname(prefix)} does not exist (create it first)")
+    restarts = restart_files(prefix)
     if run_done(prefix):
-        return 0
+        why = extension(prefix, variables)
+        if why is None:
+            return 0
+        if not restarts:
+            raise InputError(f"{prefix}: the run is finished and {why}, but it has no restart file to go on "
+                             f"from: run it again under another prefix")
+        _same_settings(prefix, variables)
+        print(f"run_deck: {os.path.basename(prefix)}: {why}: going on from {os.path.basename(restarts[-1])}",
+              flush=True)
     seg_path = prefix + ".segments.json"
     segments = []
-    restarts = restart_files(prefix)
     if os.path.exists(seg_path) and restarts:
         with open(seg_path) as f:
             segments = json.load(f)
@@ -501,6 +545,29 @@ def run_deck(lmp, scene, sample, prefix, variables, restart=200000, keep_restart
         for old in restart_files(prefix)[:-1]:
             os.remove(old)
     return rc
+
+
+def _same_settings(prefix, variables):
+    """Refuse to extend a run with other physics: the load, the density scaling and the
+    parameter file of the request against the run's manifest (PREFIX.manifest.json)."""
+    import json
+    try:
+        with open(prefix + ".manifest.json") as f:
+            m = json.load(f)
+    except (OSError, ValueError):
+        raise InputError(f"{prefix}: no readable manifest ({prefix}.manifest.json) to check the settings of an "
+                         f"extension against")
+    num = m.get("numerics", {})
+    for key in ("load", "mscale"):
+        if key in variables and key in num and not math.isclose(float(variables[key]), float(num[key]),
+                                                                   rel_tol=1e-12):
+            raise InputError(f"{prefix}: the run was made with {key} = {num[key]}, the request has {variables[key]}: "
+                             f"an extension goes on with the same settings (use another prefix)")
+    if "params" in variables:
+        from write_manifest import sha256
+        if sha256(variables["params"]) != m.get("parameter_file", {}).get("sha256"):
+            raise InputError(f"{prefix}: the run was made with another parameter file than {variables['params']}: "
+                             f"an extension goes on with the same settings (use another prefix)")
 
 
 def group_factors(point):
@@ -571,14 +638,20 @@ def scaled_params(factors, path=AC10):
     return "".join(out)
 
 
-def standard_results(cycles, rut, height):
+# a 3D run's WTS needs this many middle-station readings in the second half of its
+# cycles: the slope of two or three readings, one per pass, is the passes' scatter
+# (the 3D demo's 3 passes gave -53 mm per 1000 cycles)
+WTS_MIN_READINGS_3D = 5
+
+
+def standard_results(cycles, rut, height, min_rows=2):
     """The wheel-tracking device's standard results (EN 12697-22) of a rut-depth record
     (rut in m against cycles; here the equivalent cycles, passes / 2): (WTS, PRD).
       WTS  wheel-tracking slope, mm per 1000 cycles: the least-squares slope of the rut
            depth over the second half of the record's cycles;
       PRD  proportional rut depth, %: the last rut depth over the sample's height (m).
-    NaN where the record is too short (fewer than two rows in its second half) or the
-    height is not positive.  The standard reads WTS over 5000 to 10000 cycles; the 2D
+    NaN where the record is too short (fewer than min_rows rows in its second half) or
+    the height is not positive.  The standard reads WTS over 5000 to 10000 cycles; the 2D
     study's 600 s of equivalent static loading are about 3600 equivalent cycles (600 s /
     0.0837 s a pass / 2), the 3D demo's records far fewer, so both are the standard's
     formulas on a shorter test."""
@@ -587,10 +660,59 @@ def standard_results(cycles, rut, height):
     wts = float("nan")
     if len(cycles):
         keep = cycles >= 0.5 * cycles[-1]
-        if np.count_nonzero(keep) >= 2 and np.ptp(cycles[keep]) > 0:
+        if np.count_nonzero(keep) >= max(2, min_rows) and np.ptp(cycles[keep]) > 0:
             wts = 1e3 * 1e3 * float(np.polyfit(cycles[keep], rut[keep], 1)[0])
     prd = 100.0 * float(rut[-1]) / height if height > 0 and len(rut) else float("nan")
     return wts, prd
+
+
+def first_crossing(t, y, level):
+    """The first time a record y(t) reaches level, interpolated between the two rows around
+    it (the time to 20 mm of tools/study_tables.py and tools/sensitivity.py); None if it
+    does not."""
+    import numpy as np
+    t, y = np.asarray(t, float), np.asarray(y, float)
+    hit = np.flatnonzero(y >= level)
+    if not len(hit):
+        return None
+    k = int(hit[0])
+    if k == 0 or y[k] == y[k - 1]:
+        return float(t[k])
+    return float(t[k - 1] + (level - y[k - 1]) * (t[k] - t[k - 1]) / (y[k] - y[k - 1]))
+
+
+def middle_readings(d):
+    """The device's readings of a 3D run's table (PREFIX.rut3d.dat read by read_table):
+    the rut depth at the middle station (rut_mid) and the equivalent cycles (passes / 2)
+    at each pass over it, i.e. the first row of each new mid_passes count (between passes
+    the table repeats the last reading).  (cycles, rut) as numpy arrays, empty before the
+    first pass."""
+    import numpy as np
+    m = np.asarray(d["mid_passes"], float)
+    new = np.flatnonzero((m > 0) & (m != np.concatenate(([0.0], m[:-1]))))
+    return 0.5 * np.asarray(d["passes"], float)[new], np.asarray(d["rut_mid"], float)[new]
+
+
+def data_box(path):
+    """((xlo, xhi), (ylo, yhi), (zlo, zhi)) of a LAMMPS data file's header; for a sample of
+    tools/make_sample.py, its mould (y: the height).  InputError if a bound is missing."""
+    box = {}
+    try:
+        with open(path) as f:
+            for line in f:
+                w = line.partition("#")[0].split()
+                if len(w) == 4 and w[2:] in (["xlo", "xhi"], ["ylo", "yhi"], ["zlo", "zhi"]):
+                    box[w[2][0]] = (float(w[0]), float(w[1]))
+                elif w and w[0] in ("Atoms", "Masses", "Velocities"):
+                    break
+    except OSError as e:
+        raise InputError(f"{path}: cannot read the data file ({e.strerror})")
+    except ValueError:
+        raise InputError(f"{path}: a box line of the data file is not two numbers and its names")
+    for k in "xyz":
+        if k not in box:
+            raise InputError(f"{path}: the data file's header has no '{k}lo {k}hi' line")
+    return box["x"], box["y"], box["z"]
 
 
 def frame_time(step, dump_time=None, rut_path=None):

@@ -2,7 +2,7 @@
 """Convert the dumps of a wheel-tracking run to VTK XML PolyData for ParaView.
 
   dump2vtk.py PREFIX [--out DIR] [--binary] [--every K] [--dt DT] [--rig-thickness M]
-                     [--atoms FILE] [--bonds FILE | --no-bonds] [--rig FILE | --no-rig]
+                     [--atoms FILE] [--bonds FILE | --no-bonds] [--rig FILE | --no-rig] [--ovito]
 
 Reads PREFIX.atoms.dump (dump custom: id type radius x y [z] [vx vy [vz]] and any other
 columns), PREFIX.bonds.dump (dump local of compute vepd/local, optional) and PREFIX.rig.dat
@@ -20,7 +20,10 @@ with -var dump N.  Writes into DIR (default PREFIX_vtk/), per frame:
                         walls as rectangles under and beside the slab, the wheel as a
                         cylinder of 48 facets whose alternate stripes turn with it (cell
                         array stripe), turned by the wheel_angle column (or z / R)
-and the time series particles.pvd, bonds.pvd, rig.pvd (open these in ParaView).
+and the time series particles.pvd, bonds.pvd, rig.pvd (open these in ParaView).  With
+--ovito, also rig_<step>.vtk: the same surfaces as a legacy VTK triangle mesh (cell
+scalars surface, stripe), which OVITO loads beside the atoms dump (File > Load File,
+rig_*.vtk, "Add to scene"; docs/viewers.md).
 Arrays are text by default (every double as Python's repr: exact), base64-encoded binary
 with --binary (exact too; larger for these dumps, faster to parse).
 Units (units si): m, m/s, s; forces per unit thickness (N/m).  docs/viewers.md."""
@@ -121,6 +124,29 @@ def write_polydata(path, points, ascii_, point_data=None, cell_data=None, field_
     parts += ["</Piece>", "</PolyData>", "</VTKFile>", ""]
     with open(path, "w") as f:
         f.write("\n".join(parts))
+
+
+def write_legacy_mesh(path, points, conn, offsets, cell_data):
+    """One legacy ASCII VTK POLYDATA file of triangles (each polygon of conn/offsets split
+    into a fan from its first corner), with integer cell scalars: for OVITO's triangle-mesh
+    import, which reads legacy VTK files."""
+    tris, owner, start = [], [], 0
+    for k, end in enumerate(offsets):
+        corners = conn[start:end]
+        tris += [(corners[0], corners[j], corners[j + 1]) for j in range(1, len(corners) - 1)]
+        owner += [k] * (len(corners) - 2)
+        start = end
+    lines = ["# vtk DataFile Version 3.0", "asphalt-dem rig (tools/dump2vtk.py --ovito)", "ASCII",
+             "DATASET POLYDATA", f"POINTS {len(points)} double"]
+    lines += [f"{float(x)!r} {float(y)!r} {float(z)!r}" for x, y, z in np.asarray(points, dtype=float)]
+    lines.append(f"POLYGONS {len(tris)} {4 * len(tris)}")
+    lines += [f"3 {a} {b} {c}" for a, b, c in tris]
+    lines.append(f"CELL_DATA {len(tris)}")
+    for name, values in cell_data.items():
+        lines += [f"SCALARS {name} int 1", "LOOKUP_TABLE default"]
+        lines += [str(int(values[k])) for k in owner]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
 
 
 def write_pvd(path, entries):
@@ -274,11 +300,16 @@ def convert(a):
                 pts, conn, offs, surf, force, stripe = rig3d_geometry(row, box)
                 write("rig", step, time, pts, cell_data={"surface": surf, "force": force, "stripe": stripe},
                       field_data=dict(field, wheel_z=[row["wheel_z"]]), polys=(conn, offs))
+                if a.ovito:
+                    write_legacy_mesh(os.path.join(a.out, f"rig_{step:010d}.vtk"), pts, conn, offs,
+                                      {"surface": surf, "stripe": stripe})
                 continue
             pts, conn, offs, surf, force = rig_geometry(row, top, a.rig_thickness)
             extra = {k: [row[k]] for k in ("rut_full", "rut_contact") if k in row}
             write("rig", step, time, pts, cell_data={"surface": surf, "force": force},
                   field_data=dict(field, **extra), polys=(conn, offs))
+            if a.ovito:
+                write_legacy_mesh(os.path.join(a.out, f"rig_{step:010d}.vtk"), pts, conn, offs, {"surface": surf})
     if not series["particles"]:
         raise InputError(f"{a.atoms}: no frames")
     for kind, entries in series.items():
@@ -301,6 +332,8 @@ def main(argv=None):
     p.add_argument("--dt", type=float, help="time step, if neither the dump nor the rig file has the time")
     p.add_argument("--rig-thickness", type=float, default=0.002,
                    help="drawn thickness of the plate and the walls (m, default 0.002)")
+    p.add_argument("--ovito", action="store_true",
+                   help="also write the rig as legacy VTK triangle meshes rig_<step>.vtk, for OVITO")
     a = p.parse_args(argv)
     if a.every < 1:
         p.error("--every must be >= 1")

@@ -6,14 +6,17 @@ and writes PNGs:
                       wherever it is) and at the middle station (the device's reading)
   PREFIX.wheel3d.png  the wheel's stroke along the travel, and its force and mean
                       pressure on the measured contact patch
-The device's standard results (EN 12697-22), from the middle station's rut depth
-(asphalt_io.standard_results, shared with tools/study_tables.py):
+The device's standard results (EN 12697-22), from the middle station's readings, one per
+pass over it (asphalt_io.middle_readings, standard_results; tools/standard_results.py):
   WTS  wheel-tracking slope, mm per 1000 cycles: here the least-squares slope over the
-       second half of the record's cycles (the standard takes 5000 to 10000 cycles)
+       second half of the readings' cycles (the standard takes 5000 to 10000 cycles)
   PRD  proportional rut depth: the last rut depth at the middle over the slab's height, %
-  plot_rutting_3d.py PREFIX [--height H] [--title TEXT]"""
+  plot_rutting_3d.py PREFIX [--height H] [--title TEXT]
+--height: the slab's height for PRD (m); by default that of the run's slab, named in
+PREFIX.manifest.json (its data file's ylo..yhi), when both are there."""
 
 import argparse
+import json
 import os
 
 import asphalt_io
@@ -28,6 +31,14 @@ def main(argv=None):
     p.add_argument("--height", type=float, default=0.0, help="the slab's height (m), for PRD")
     p.add_argument("--title", default="")
     a = p.parse_args(argv)
+    if not a.height > 0:
+        try:
+            with open(a.prefix + ".manifest.json") as f:
+                slab = json.load(f)["sample"]["path"]
+            (_, _), (ylo, yhi), _ = asphalt_io.data_box(slab)
+            a.height = yhi - ylo
+        except (OSError, KeyError, TypeError, ValueError, asphalt_io.InputError):
+            pass    # no manifest or no slab here: PRD asks for --height
     d = asphalt_io.read_run_table(a.prefix + ".rut3d.dat", NEED, "plot_rutting_3d.py")
     plt = asphalt_io.pyplot()
     title = a.title or os.path.basename(a.prefix)
@@ -59,7 +70,7 @@ def main(argv=None):
     out.append(asphalt_io.save_figure(fig, a.prefix + ".wheel3d.png"))
 
     last = {k: v[-1] for k, v in d.items()}
-    wts, prd = asphalt_io.standard_results(0.5 * d["passes"], d["rut_mid"], a.height)
+    wts, prd = asphalt_io.standard_results(*asphalt_io.middle_readings(d), a.height, asphalt_io.WTS_MIN_READINGS_3D)
     print(f"\n{title}: {last['t']:.4g} s of loading, {last['passes']:.3g} passes "
           f"({int(last['mid_passes'])} over the middle station)")
     print(f"  rut depth          {1e3 * last['rut_contact']:.4f} mm since first contact, "
@@ -67,7 +78,7 @@ def main(argv=None):
     print(f"  wheel              {last['wheel_force']:.3g} N on a {1e6 * last['patch_area']:.1f} mm^2 patch "
           f"({1e-3 * last['patch_pressure']:.2f} kPa)")
     print(f"  bonds              {int(last['intact'])} intact, {int(last['broken'])} broken")
-    print(f"  EN 12697-22        WTS {wts:.4g} mm per 1000 cycles (second half of the record), "
+    print(f"  EN 12697-22        WTS {wts:.4g} mm per 1000 cycles (second half of the readings), "
           f"PRD {prd:.4g} %" + ("" if a.height > 0 else " (give --height)"))
     if "cpu" in d:
         print(f"  wall time          {last['cpu']:.1f} s")

@@ -6,18 +6,24 @@
 #                            [--cyclic-scenes "unconfined confined"] [--cyclic-every 100] [--only PATTERN]
 #                            [--post-only] [--quick] [--lmp PATH (no set-up: that lmp)]
 #                            [--load 556] [--restart 200000] [--seeds-203 "1 2 3 4 5"] [--seeds-254 "1 2 3"]
-#                            [--anchor [--anchor-loads "400 500 600 700 850 1000"]] [--sensitivity]
+#                            [--until 1800] [--anchor [--anchor-loads "400 500 600 700 850 1000"]]
+#                            [--sensitivity]
 # Static runs (DIR): confined and unconfined x 203.3 mm (random structures --seeds-203) and
 # 254 mm (--seeds-254), --time s of loading (the equivalent static loading time of seed
 # Fig. 7) under --load N/m (default 556: the load anchored on the seed's three times by
-# --anchor, docs/results.md "Issue 20"; the decks' own default is the estimate 700). The unconfined runs stop at a rut depth of 20 mm (-var
-# stop_rut 0.02, checked at every output). A folder keeps the runs of one load, density
-# scaling and time (DIR/settings.txt): another is refused.
+# --anchor, docs/results.md "Issue 20"; the decks' own default is the estimate 700). The
+# unconfined runs go on past --time until a rut depth of 20 mm, up to --until s (-var time
+# UNTIL -var stop_rut 0.02 -var stop_after TIME: each has its rut depth at --time and its
+# time to 20 mm; --until 0: they stop at 20 mm, or at --time). A folder keeps the runs of
+# one load, density scaling, time and until (DIR/settings.txt): another is refused, except
+# a folder made before --until, whose finished unconfined runs are then extended
+# (tools/run_deck.py) to the rule.
 # --anchor: instead, the load sweep of issue 20 (DIR/anchor): the 203.3 mm sample 1,
 # unconfined to --time s (or 20 mm) and confined to 100 s at each of --anchor-loads, then
 # tools/load_anchor.py (the load meeting the seed's three times; docs/results.md).
 # --sensitivity: after the static runs, the one-at-a-time sensitivity on the 203.3 mm
-# structures 1-3 (tools/sensitivity.py: 96 runs, about 40 CPU hours; DIR/sensitivity).
+# structures 1-3 (tools/sensitivity.py: 96 runs; --plan estimates their CPU time from the
+# base runs'; DIR/sensitivity).
 # Cyclic runs (DIR/cyclic; beyond the seed): haversine passes, 0.0837 s every 60/53 s, on
 # the 203.3 mm sample 1, for --cyclic-passes passes, each with a static twin over the same
 # equivalent loading time at the same density scaling and gravity. Cyclic loading needs a density
@@ -29,9 +35,9 @@
 # command goes on where it stopped. --post-only redraws the figures and tables from the runs there are.
 # --quick: one 60 x 25 mm sample, 2 s of static loading and 2 cyclic passes (tests the
 # plumbing in a minute).
-# Cost here (one core each; docs/results.md has the measured table): at mscale 1e4 an
-# unconfined 203.3 mm static run 10-15 min, a confined 600 s run 25-45 min; at mscale 100
-# a cyclic pass on the 203.3 mm sample about 25 s.
+# Cost here (one core each; docs/results.md has the measured table): at mscale 1e4 a
+# 203.3 mm static run of 600 s about 10 min of CPU (frozen build of 90f7881); at mscale
+# 100 a cyclic pass on the 203.3 mm sample about 25 s.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
@@ -39,6 +45,7 @@ PY=/usr/bin/python3
 OUT=study MSCALE=1e4 JOBS=2 LOADING=static TIME=600 QUICK=0 EVERY=2000 FRAMES=12
 CPASSES=40 CMSCALE=100 CEVERY=100 CSCENES="unconfined confined" ONLY="*" POST=0 LMP=""
 LOAD=556 RESTART=200000 SEEDS203="1 2 3 4 5" SEEDS254="1 2 3" ANCHOR=0 ALOADS="400 500 600 700 850 1000" SENS=0
+UNTIL=1800
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) OUT=$2; shift 2 ;;
@@ -61,6 +68,7 @@ while [ $# -gt 0 ]; do
     --anchor) ANCHOR=1; shift ;;
     --anchor-loads) ALOADS=$2; shift 2 ;;
     --sensitivity) SENS=1; shift ;;
+    --until) UNTIL=$2; shift 2 ;;
     *) echo "reproduce_study.sh: unknown option $1 (see the header of $0)" >&2; exit 2 ;;
   esac
 done
@@ -73,6 +81,7 @@ mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
 
 if [ $QUICK = 1 ]; then SAMPLES="60x25:0.06:0.025:1"; CSAMPLES=$SAMPLES; TIME=2; CPASSES=2; EVERY=200
+  [ "$UNTIL" = 0 ] || UNTIL=3
   FRAMES=2; CMSCALE=1000; CEVERY=20; else
   SAMPLES=""
   for seed in $SEEDS254; do SAMPLES="$SAMPLES 254:0.254:0.05:$seed"; done
@@ -84,11 +93,14 @@ if [ $ANCHOR = 1 ]; then    # the sweep's one sample: 203.3 mm, seed 1 (--quick:
 fi
 # one folder, one set of numerics and load: a finished run is kept, so a folder of other
 # settings would mix runs
-settings="load=$LOAD mscale=$MSCALE time=$TIME"
+settings="load=$LOAD mscale=$MSCALE time=$TIME until=$UNTIL"
 [ $ANCHOR = 1 ] && settings="anchor mscale=$MSCALE time=$TIME"
 sfile=$OUT/settings.txt
 [ $ANCHOR = 1 ] && { mkdir -p "$OUT/anchor"; sfile=$OUT/anchor/settings.txt; }
-if [ -f "$sfile" ] && [ "$(cat "$sfile")" != "$settings" ] && [ $POST = 0 ]; then
+# (a folder from before --until: its unconfined runs are extended to the rule)
+if [ -f "$sfile" ] && [ "$(cat "$sfile") until=$UNTIL" = "$settings" ] && [ $ANCHOR = 0 ]; then
+  echo "reproduce_study.sh: $OUT was made before --until: its unconfined runs go on to 20 mm (up to $UNTIL s)"
+elif [ -f "$sfile" ] && [ "$(cat "$sfile")" != "$settings" ] && [ $POST = 0 ]; then
   echo "reproduce_study.sh: $OUT holds runs made with $(cat "$sfile"), not $settings: use another --out" >&2
   exit 2
 fi
@@ -118,10 +130,12 @@ if [ $POST = 0 ]; then
     local p=$dir/$run
     # shellcheck disable=SC2053
     [[ $run == $ONLY ]] || return 0
-    grep -qs "wheel-tracking run done" "$p.log" && return 0
-    echo "$PY $ROOT/tools/run_deck.py --lmp $LMP --scene $scene --restart $RESTART" \
-         "--sample $OUT/sample_${name}_s${seed}.data --prefix $p -var time $t -var mscale $ms -var load $LOAD" \
-         "-var loading $loading $*" >> "$jobs_file"
+    local cmd="$PY $ROOT/tools/run_deck.py --lmp $LMP --scene $scene --restart $RESTART"
+    cmd+=" --sample $OUT/sample_${name}_s${seed}.data --prefix $p -var time $t -var mscale $ms -var load $LOAD"
+    cmd+=" -var loading $loading $*"
+    # (a finished run is kept, unless a later -var time extends it: run_deck.py --status)
+    [ "$($cmd --status)" = finished ] && return 0
+    echo "$cmd" >> "$jobs_file"
   }
   if [ $ANCHOR = 1 ]; then
     IFS=: read -r name w h seed <<< "${SAMPLES# }"
@@ -135,8 +149,12 @@ if [ $POST = 0 ]; then
     for scene in confined unconfined; do
       for s in $SAMPLES; do
         IFS=: read -r name w h seed <<< "$s"
-        stop=""; [ $scene = unconfined ] && stop="-var stop_rut 0.02"
-        add_run "$OUT" $scene "$name" "$seed" static "$TIME" "$MSCALE" -var every $EVERY -var frames $FRAMES $stop
+        t=$TIME stop=""
+        if [ $scene = unconfined ]; then
+          stop="-var stop_rut 0.02"
+          [ "$UNTIL" = 0 ] || { t=$UNTIL; stop="$stop -var stop_after $TIME -var frames_time $TIME"; }
+        fi
+        add_run "$OUT" $scene "$name" "$seed" static "$t" "$MSCALE" -var every $EVERY -var frames $FRAMES $stop
       done
     done
   fi
@@ -187,7 +205,7 @@ for f in "$OUT"/*.rut.dat "$OUT"/cyclic/*.rut.dat; do
 done
 ls "$OUT"/*.rut.dat > /dev/null 2>&1 && $PY tools/study_tables.py "$OUT" --mscale "$MSCALE"
 if [ $SENS = 1 ]; then
-  sargs=(--seeds "1 2 3")    # --quick: one parameter, one level, the one small sample (plumbing)
+  sargs=(--seeds "1 2 3" --extremes)    # --quick: one parameter, one level, the one small sample (plumbing)
   [ $QUICK = 1 ] && sargs=(--seeds 1 --width 60x25 --params strength --levels 1.2)
   $PY tools/sensitivity.py --study "$OUT" "${sargs[@]}" --jobs "$JOBS" --lmp "$LMP" \
     $([ $POST = 1 ] && echo --post-only)

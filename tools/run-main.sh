@@ -10,16 +10,18 @@
 #      tools/plot_force_chains.py: the contact-force network (Figs. 12, 18)
 # The full-size scenes: examples/README.md.
 # tools/run-main.sh --3d: the 3D demo instead (issue 19): a 40 x 25 x 60 mm slab of spheres
-# (tools/make_sample.py --dim 3, about a minute, cached in examples/demo/out), then 3 s of
+# (tools/make_sample.py --dim 3, about 2 min here, cached in examples/demo/out), then 3 s of
 # the confined 3D test (examples/confined_3d/in.confined_3d: the rolling wheel, 40 mm
 # travel at 26.5 cycles/min, 20 mm wide) on 2 ranks, and tools/plot_rutting_3d.py.
+# The tests (demo.main, demo.main_3d) run it as it is, shorter and elsewhere:
+#   MAIN_OUT=DIR (default examples/demo/out)  MAIN_TIME=S (s of loading; 2, --3d: 3)
+#   MAIN_SETUP=no (the test command has just set up and built: skip tools/setup.sh)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
-tools/setup.sh
+[ "${MAIN_SETUP:-yes}" = no ] || tools/setup.sh
 LMP=$(cd "$BUILD_DIR" && pwd)/lmp
-OUT=examples/demo/out
-mkdir -p "$OUT"
+OUT=$(mkdir -p "${MAIN_OUT:-examples/demo/out}" && cd "${MAIN_OUT:-examples/demo/out}" && pwd)
 if [ "${1:-}" = "--3d" ]; then
   SLAB=$OUT/slab_40x25x60_s1.data
   if [ ! -f "$SLAB" ]; then
@@ -32,8 +34,8 @@ if [ "${1:-}" = "--3d" ]; then
     [ "$(id -u)" = 0 ] && MPI+=(--allow-run-as-root)
   fi
   start=$(date +%s)
-  (cd examples/confined_3d && "${MPI[@]}" "$LMP" -in in.confined_3d -var sample "../../$SLAB" -var time 3 \
-     -var travel 0.04 -var width 0.02 -var dump 5000 -var prefix "../../$OUT/demo3d" -log "../../$OUT/log3d.lammps" \
+  (cd examples/confined_3d && "${MPI[@]}" "$LMP" -in in.confined_3d -var sample "$SLAB" -var time "${MAIN_TIME:-3}" \
+     -var travel 0.04 -var width 0.02 -var dump 5000 -var prefix "$OUT/demo3d" -log "$OUT/log3d.lammps" \
      -screen none)
   echo "main: ${MPI[*]} lmp -in examples/confined_3d/in.confined_3d ran in $(( $(date +%s) - start )) s on $NP rank(s)"
   /usr/bin/python3 tools/plot_rutting_3d.py "$OUT/demo3d" --height 0.025 --title "confined 3D demo (40 x 25 x 60 mm AC10 slab)"
@@ -44,10 +46,10 @@ if [ ! -f "$SAMPLE" ]; then
   /usr/bin/python3 tools/make_sample.py --width 0.06 --height 0.025 --seed 1 --out "$SAMPLE" --lmp "$LMP"
 fi
 start=$(date +%s)
-(cd examples/confined && "$LMP" -in in.confined -var sample "../../$SAMPLE" -var time 2 -var dump 3000 \
-   -var prefix "../../$OUT/demo" -log "../../$OUT/log.lammps" -screen none)
+(cd examples/confined && "$LMP" -in in.confined -var sample "$SAMPLE" -var time "${MAIN_TIME:-2}" -var dump 3000 \
+   -var prefix "$OUT/demo" -log "$OUT/log.lammps" -screen none)
 echo "main: lmp -in examples/confined/in.confined ran in $(( $(date +%s) - start )) s"
 /usr/bin/python3 tools/plot_rutting.py "$OUT/demo" --title "confined demo (60 x 25 mm AC10 sample)"
-/usr/bin/python3 tools/plot_displacement.py "$OUT/demo.atoms.dump" --title "confined demo: displacement after 2 s"
+/usr/bin/python3 tools/plot_displacement.py "$OUT/demo.atoms.dump" --title "confined demo: displacement after ${MAIN_TIME:-2} s"
 /usr/bin/python3 tools/plot_contacts.py "$OUT/demo.bonds.dump"
 /usr/bin/python3 tools/plot_force_chains.py "$OUT/demo" --title "confined demo"

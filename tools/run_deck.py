@@ -2,15 +2,21 @@
 """One wheel-tracking run that survives interruptions (tools/reproduce_study.sh's runs).
 
   run_deck.py --lmp LMP --scene SCENE --sample FILE --prefix PREFIX [--restart 200000]
-              [--keep-restarts] [-var NAME VALUE ...]
+              [--keep-restarts] [--status] [-var NAME VALUE ...]
 
 Runs examples/SCENE/in.SCENE (a wheel-tracking deck: confined, unconfined, confined_254,
 unconfined_254, confined_3d, unconfined_3d, slice_3d) with the sample, PREFIX (a path; a
 relative one is taken from the current folder) and the -var pairs, writing restart files
 every --restart steps (a multiple of the deck's -var every).  Run again after an
 interruption (a killed job, a machine that went down), it goes on from the latest
-restart file (-var resume yes); a finished run (PREFIX.log says so) is not run again,
-whatever the other options say: use another PREFIX for other settings.
+restart file (-var resume yes).  A finished run (PREFIX.log says so) is not run again,
+unless -var time asks for more than it ran (by more than an output interval) and it did
+not stop at the -var stop_rut it is given at or after its -var stop_after: then it is
+extended, from its last restart file, to the new time (the study's unconfined runs: to
+20 mm after 600 s).  An extension must keep the run's load, density scaling and
+parameter file (checked against PREFIX.manifest.json); use another PREFIX for other
+settings.  --status only prints what the same command would do: finished (nothing),
+extend: WHY, resume, or start.
 
 Writes, besides the deck's own outputs (PREFIX.log, PREFIX.rut.dat, ...): PREFIX.out
 (lmp's screen output, appended by each part), PREFIX.segments.json (each part's start,
@@ -38,6 +44,8 @@ def main(argv=None):
     p.add_argument("--restart", type=int, default=200000, help="steps between restart files")
     p.add_argument("--keep-restarts", action="store_true", help="keep every restart file (default: the last)")
     p.add_argument("-var", nargs=2, action="append", default=[], metavar=("NAME", "VALUE"))
+    p.add_argument("--status", action="store_true",
+                   help="only print what the command would do (finished, extend, resume, start), and run nothing")
     a = p.parse_args(argv)
     if a.restart < 1:
         raise asphalt_io.InputError(f"--restart {a.restart}: the steps between restart files must be 1 or more")
@@ -57,9 +65,16 @@ def main(argv=None):
         raise asphalt_io.InputError("-var resume: set by run_deck.py itself (it resumes an interrupted run on its "
                                     "own; leave it out)")
     prefix = os.path.abspath(a.prefix)
-    if asphalt_io.run_done(prefix):
+    if a.status:
+        if asphalt_io.run_done(prefix):
+            why = asphalt_io.extension(prefix, dict(a.var))
+            print("finished" if why is None else f"extend: {why}")
+        else:
+            print("resume" if asphalt_io.restart_files(prefix) and os.path.exists(prefix + ".log") else "start")
+        return 0
+    if asphalt_io.run_done(prefix) and asphalt_io.extension(prefix, dict(a.var)) is None:
         print(f"run_deck.py: {prefix} finished already ({prefix}.log says so): not run again (another --prefix "
-              f"for other settings)", file=sys.stderr)
+              f"for other settings, or a later -var time to extend it)", file=sys.stderr)
         return 0
     rc = asphalt_io.run_deck(a.lmp, a.scene, a.sample, prefix, dict(a.var), restart=a.restart,
                              keep_restarts=a.keep_restarts, root=ROOT)

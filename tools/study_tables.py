@@ -42,8 +42,13 @@ over the second half of the cycles (the rut.dat column cycles: the equivalent cy
 passes / 2), mm per 1000 cycles, and PRD, the last rut depth over the sample's height
 (--height, 50 mm; a width name WxH, as the quick study's 60x25, gives its own), in %.
 The standard takes 5000 to 10000 cycles; the 600 s runs are about 3600 equivalent
-cycles, and the unconfined runs stop at 20 mm earlier still, so these are the standard's
-formulas on a shorter test."""
+cycles, so these are the standard's formulas on a shorter test.
+
+A static run's "end" is 600 s (t_ref) or its end if sooner; an unconfined run that goes on
+past 600 s to 20 mm (tools/reproduce_study.sh --until) gives its time to 20 mm (the first
+crossing, interpolated between rows) and its flow numbers (on its record up to 20 mm)
+from the rest; an older unconfined run that stopped at 20 mm before 600 s has no rut
+depth at 600 s (the tables say at which time they read it instead)."""
 
 import argparse
 import glob
@@ -149,19 +154,21 @@ def has(d, *names):
     return all(n in d.names for n in names)
 
 
-def lateral_flow(t, d, rec):
+def lateral_flow(t, d, rec, d_end=None):
     """The unconfined run's lateral flow numbers: from the gauges (their sum: a sideways
     drift of the whole sample cancels), each gauge's larger, and, when the table has the
     outline over the height (bulge_*), from the two sides' largest bulges and their mean
-    bulges (each as the sum of the two sides); with the ratio lateral / vertical of each."""
+    bulges (each as the sum of the two sides); with the ratio lateral / vertical of each.
+    The bulges at the end are d_end's (default d's) last row."""
+    d_end = d if d_end is None else d_end
     ll, lr = d["lateral_left"], d["lateral_right"]
     rec["fn_lateral"] = flow(t, ll + lr)
     rec["fn_gauge_max"] = flow(t, np.maximum(ll, lr))
     rec["fn_lateral_bulge"] = rec["fn_lateral_bulge_mean"] = None
     if has(d, "bulge_left", "bulge_right", "bulge_mean_left", "bulge_mean_right"):
         for side in ("left", "right"):
-            rec[f"bulge_{side}_mm"] = 1e3 * float(d[f"bulge_{side}"][-1])
-            rec[f"bulge_mean_{side}_mm"] = 1e3 * float(d[f"bulge_mean_{side}"][-1])
+            rec[f"bulge_{side}_mm"] = 1e3 * float(d_end[f"bulge_{side}"][-1])
+            rec[f"bulge_mean_{side}_mm"] = 1e3 * float(d_end[f"bulge_mean_{side}"][-1])
         rec["bulge_widening_mm"] = rec["bulge_left_mm"] + rec["bulge_right_mm"]
         rec["fn_lateral_bulge"] = flow(t, d["bulge_left"] + d["bulge_right"])
         rec["fn_lateral_bulge_mean"] = flow(t, d["bulge_mean_left"] + d["bulge_mean_right"])
@@ -178,8 +185,14 @@ def cost(r):
     return "—" if r["wall_s"] is None else f"{r['wall_s'] / 60:.1f} (wall)"
 
 
+def until(d, t_cut):
+    """The rows of a table up to t_cut (all of them when it ends before)."""
+    keep = d["t"] <= t_cut + 1e-9 * max(1.0, t_cut)
+    return asphalt_io.Table(d.path, d.names, [d[n][keep] for n in d.names])
+
+
 def run_record(prefix, stop_rut, height=0.05, t_ref=600.0):
-    d = asphalt_io.read_table(prefix + ".rut.dat")
+    full = asphalt_io.read_table(prefix + ".rut.dat")
     name = os.path.basename(prefix)
     scene, width, seed, loading = NAME.match(name).groups()
     wall = cpu = None
@@ -192,13 +205,21 @@ def run_record(prefix, stop_rut, height=0.05, t_ref=600.0):
     with open(prefix + ".log") as f:
         log = f.read()
     done = asphalt_io.run_done(prefix)
+    # a static run's record to t_ref (600 s): its "end"; an unconfined run goes on past it
+    # to 20 mm (tools/reproduce_study.sh --until), which only its time to 20 mm and its flow
+    # numbers (on the record up to 20 mm) read
+    t20 = asphalt_io.first_crossing(full["t"], full["rut_contact"], stop_rut) if stop_rut else None
+    d = until(full, t_ref) if loading == "static" else full
+    d_fn = until(full, t20) if t20 is not None else full
     t, rut = d["t"], d["rut_contact"]
     rec = {"name": name, "scene": scene, "width": width, "seed": int(seed), "loading": loading,
            "done": done, "wall_s": wall, "cpu_s": cpu, "t_end": float(t[-1]), "passes_end": float(d["passes"][-1]),
+           "t_run": float(full["t"][-1]),
            "rut_mm": 1e3 * float(rut[-1]), "intact": int(d["intact"][-1]), "broken": int(d["broken"][-1]),
            "damaged_ve": int(d["damaged_ve"][-1]), "damaged_ep": int(d["damaged_ep"][-1]),
            "disks_lost": int(d["disks"][0] - d["disks"][-1]),
            "stopped_at_rut": bool(stop_rut and scene == "unconfined" and rut[-1] >= stop_rut)}
+    # (stopped_at_rut: the run ended at 20 mm before t_ref, by the older rule)
     for tt in (50.0, 100.0, 200.0, 300.0, 600.0):
         if t[-1] >= tt - 1e-6:
             rec[f"rut_mm_{tt:g}"] = 1e3 * at(t, rut, tt)
@@ -229,16 +250,17 @@ def run_record(prefix, stop_rut, height=0.05, t_ref=600.0):
         ll, lr = d["lateral_left"], d["lateral_right"]
         rec["lateral_left_mm"], rec["lateral_right_mm"] = 1e3 * float(ll[-1]), 1e3 * float(lr[-1])
         rec["spread_mm"] = 1e3 * float(ll[-1] + lr[-1])
-        rec["t_20mm"] = rec["t_end"] if rec["stopped_at_rut"] and loading == "static" else None
-        # flow numbers: vertical (rut depth), in seconds of loading and (the Francken model
-        # fitted in passes) in passes; lateral (lateral_flow)
-        rec["fn_vertical"] = flow(t, rut)
-        rec["fn_vertical_passes"] = flow(d["passes"], rut)
-        lateral_flow(t, d, rec)
+        rec["t_20mm"] = t20 if loading == "static" else None
+        # flow numbers, on the record up to 20 mm: vertical (rut depth), in seconds of
+        # loading and (the Francken model fitted in passes) in passes; lateral (lateral_flow)
+        tf, rutf = d_fn["t"], d_fn["rut_contact"]
+        rec["fn_vertical"] = flow(tf, rutf)
+        rec["fn_vertical_passes"] = flow(d_fn["passes"], rutf)
+        lateral_flow(tf, d_fn, rec, d)
         fn = rec["fn_vertical"]["rate"]
-        rec["broken_at_fn"] = None if fn is None else int(round(at(t, d["broken"], fn)))
+        rec["broken_at_fn"] = None if fn is None else int(round(at(tf, d_fn["broken"], fn)))
         fnf = rec["fn_vertical"]["francken"]
-        rec["broken_at_fn_francken"] = None if fnf is None else int(round(at(t, d["broken"], fnf)))
+        rec["broken_at_fn_francken"] = None if fnf is None else int(round(at(tf, d_fn["broken"], fnf)))
     if loading == "cyclic":
         # the rut depth of a cyclic run: under each pass's peak load (between passes the wheel
         # is lifted); its flow number from that series against the equivalent loading time
@@ -351,6 +373,9 @@ def runs_table(recs):
         side = (f"{r['wall_left']:.0f} / {r['wall_right']:.0f}" if r["scene"] == "confined"
                 else f"{r['lateral_left_mm']:+.1f} / {r['lateral_right_mm']:+.1f}")
         stop = " (20 mm)" if r["stopped_at_rut"] else ("" if r["done"] else " (not finished)")
+        if r.get("t_run", r["t_end"]) > r["t_end"] + 1e-6:    # gone on past 600 s to 20 mm
+            t20 = r.get("t_20mm")
+            stop += f"; run to {r['t_run']:.4g}" + (f", 20 mm at {t20:.4g}" if t20 is not None else ", not 20 mm")
         lines.append(f"| {r['name']} | {r['t_end']:.4g}{stop} | {r['rut_mm']:.2f} | {r['broken']} / {r['intact']} | {side} | "
                      f"{pair(r, 'fn_vertical')} | {pair(r, 'fn_lateral')} | "
                      f"{fmt(r.get('broken_at_fn'), '{:d}')} | {cost(r)} | "

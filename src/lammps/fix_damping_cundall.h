@@ -19,6 +19,9 @@ class FixDampingCundallAsphalt : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void initial_integrate(int) override;
+  void final_integrate() override;
+  void reset_dt() override;
   void min_setup(int) override;
   void post_force(int) override;
   void post_force_respa(int, int, int) override;
@@ -44,8 +47,25 @@ class FixDampingCundallAsphalt : public Fix {
   int ilevel_respa;
   static constexpr int NSIGN = 6;  // sign of F_k v_k (k = x, y, z), then of T_k omega_k
   double **signs;                  // per atom, as used at the last step (see setup())
+  // `integrate sphere|disc [gravity G X Y Z]`: the fix also integrates the atoms as fix
+  // nve/sphere [disc] does and adds the weight as fix gravity does, in the walks of the
+  // step's two half-kicks (issue 18: one walk instead of four); 2D: enforce2d's zeros too
+  int integrate;                   // 0: damping only (post_force); 1: sphere; 2: disc
+  double inertia;                  // 0.4 (sphere) or 0.5 (disc) of m r^2
+  bool gravity;
+  double gmag, gdir[3], gacc[3];   // fix gravity's magnitude, direction, acceleration
+  double dtv, dtf;
   void apply(bool resume);
+  void apply_scale_variable();
   template <int DIM, bool RESUME> void damp();
+  template <int DIM, bool GRAVITY> void damp_and_kick();
+  template <int DIM, bool RESUME>
+  void damp_atom(int i, double *f, const double *v, double *t, const double *w, const int *type, bool angular);
+  void half_kick(double *v, const double *f, double *w, const double *t, double m, double r) const;
+  void add_weight_atom(double *f, double m) const;
+  static void zero_plane_atom(double *v, double *f, double *w, double *t);
+  void add_weight();
+  void zero_plane();
 };
 
 }    // namespace LAMMPS_NS

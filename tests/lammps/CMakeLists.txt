@@ -26,6 +26,8 @@ endfunction()
 
 # --- fix damping/cundall ---------------------------------------------------------
 deck_check(damping.constant_force check_damping.py constant_force)
+# issue 18: the damping fix's fused walk (integrate, gravity) against the separate fixes
+deck_check(damping.fused check_damping.py fused scene)
 deck_check(damping.atom_variable_scale check_damping.py atom_variable_scale)
 deck_check(damping.spring check_damping.py spring)
 deck_check(damping.mpi check_damping.py mpi mpi)
@@ -37,6 +39,12 @@ deck_error(damping.error.type in.damping_error "ERROR: Fix damping/cundall 'scal
 deck_error(damping.error.keyword in.damping_error "ERROR: Illegal fix damping/cundall keyword 'viscosity'" -var case 5)
 deck_error(damping.error.ratio in.damping_error "ERROR: Fix damping/cundall 'scale': ratio -2 must be >= 0" -var case 6)
 deck_error(damping.error.scale_args in.damping_error "ERROR: Fix damping/cundall 'scale' needs 'type ratio' or 'v_name'" -var case 7)
+deck_error(damping.error.integrate_twice in.damping_error "ERROR: Fix damping/cundall with 'integrate': fix integ \\(nve/sphere\\) integrates 1 of its atoms too: they would move twice per step" -var case 10)
+deck_error(damping.error.gravity_alone in.damping_error "ERROR: Fix damping/cundall 'gravity' is for 'integrate'" -var case 11)
+deck_error(damping.error.disc_3d in.damping_error "ERROR: Fix damping/cundall 'integrate disc' is for 2D" -var case 12)
+deck_error(damping.error.gravity_twice in.damping_error "ERROR: Fix damping/cundall with 'gravity': fix g \\(gravity\\) weighs 1 of its atoms too" -var case 13)
+deck_error(damping.error.integrate_word in.damping_error "ERROR: Fix damping/cundall 'integrate' needs 'sphere' or 'disc'" -var case 14)
+deck_error(damping.error.gravity_direction in.damping_error "ERROR: Fix damping/cundall 'gravity': the direction 0 0 0 has no length" -var case 15)
 deck_error(damping.error.no_torque in.damping_error_atomic "ERROR: Fix damping/cundall with gamma_a = 0.05 > 0 needs per-atom torque and omega")
 
 add_executable(test_fix_damping test_fix_damping.cpp)
@@ -230,6 +238,12 @@ deck_check(wheel3d.viewers check_wheel3d.py viewers scene)
 deck_check(wheel3d.resume check_wheel3d.py resume scene)
 deck_check(wheel3d.free check_wheel3d.py free scene)
 deck_check(wheel3d.gauges check_wheel3d.py gauges scene)
+deck_check(wheel3d.locked check_wheel3d.py locked scene)
+deck_check(wheel3d.fused check_wheel3d.py fused scene)
+# the README's main job (tools/run-main.sh, 2D and --3d), shorter, in a scratch folder
+deck_check(demo.main check_main.py main scene)
+deck_check(demo.main_3d check_main.py main_3d mpi scene)
+set_tests_properties(demo.main demo.main_3d PROPERTIES TIMEOUT 900)
 # the 2D rig on a thin periodic slice of spheres (fix wheel/track section yes, examples/slice_3d)
 deck_check(slice.runs check_slice.py runs mpi scene)
 deck_check(slice.unconfined check_slice.py unconfined scene)
@@ -329,15 +343,24 @@ scene_var_error(dump_negative dump -10 "ERROR: dump = -10 must be a whole number
 scene_var_error(frames_fraction frames 1.5 "ERROR: frames = 1.5 must be a whole number >= 0 \\(-var frames")
 scene_var_error(restart_negative restart -1 "ERROR: restart = -1 must be a whole number >= 0 \\(-var restart")
 scene_var_error(stop_rut_negative stop_rut -1 "ERROR: stop_rut = -1 must be >= 0 \\(-var stop_rut")
+scene_var_error(frames_time_zero frames_time 0 "ERROR: frames_time = 0 must be > 0 \\(-var frames_time: the loading time the frames span" -var frames 4)
+scene_var_error(stop_after_negative stop_after -5 "ERROR: stop_after = -5 must be >= 0 \\(-var stop_after: the loading time before which stop_rut")
 scene_var_error(loading_name loading sinus "ERROR: loading = sinus must be static or cyclic \\(-var loading\\)")
 scene_var_error(pulse_name pulse sine "ERROR: pulse = sine must be haversine or square \\(-var pulse\\)")
 scene_var_error(resume_name resume maybe "ERROR: resume = maybe must be yes or no \\(-var resume\\)")
+scene_var_error(fused_name fused maybe "ERROR: fused = maybe must be yes or no \\(-var fused: no runs fix nve/sphere, fix gravity and fix enforce2d apart")
 scene_var_error(remass_name remass maybe "ERROR: remass = maybe must be yes or no \\(-var remass\\)")
 scene_var_error(remass_fresh remass yes "ERROR: remass = yes is for a resumed run \\(-var resume yes\\)")
 scene_var_error(plate_mu_negative plate_mu -0.2 "ERROR: plate_mu = -0.2 must be >= 0, or -1 for the wall laws mu of the parameter file \\(-var plate_mu: the friction coefficient of the plate")
 scene_var_error(plate_mu_given plate_mu 0.1 "plate y [^;]* \\(friction coefficient 0.1, plate/mu\\)" -var time 0)
 scene_var_error(dtfrac_above_one dtfrac 2 "WARNING: dtfrac = 2 is above 1" -var time 0
                 -var prefix ${CMAKE_CURRENT_BINARY_DIR}/dtfrac_above_one)
+# the 3D decks' own (examples/common/wheel_tracking_3d.in), before the slab is read
+add_test(NAME scene.error.var_rotate_3d
+         COMMAND lmp -in in.unconfined_3d -var rotate maybe -log none -nocite
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/examples/unconfined_3d)
+set_tests_properties(scene.error.var_rotate_3d PROPERTIES LABELS "error;reliability"
+  PASS_REGULAR_EXPRESSION "ERROR: rotate = maybe must be yes or no \\(-var rotate: no keeps the spheres from rotating\\)")
 # check_reliability.py's cases: the end-of-run report once and in order with stdout a
 # file (item 10); the bonds follow renumbered atoms (1); the full-load event at the same
 # loading time at any mass scaling (3); a parameter file out of proportion to the sample

@@ -155,7 +155,51 @@ def host_builtin_same(args, c):
             c.close(f"moving {k} at t={t}: closed form", vo, v0k + (1.0 - g) * fk * t / m, rtol=1e-12)
 
 
-CASES = {"host_builtin_same": host_builtin_same, "alias": lambda a, c: constant_force(a, c, "damping/cundall/asphalt"),
+def fused(args, c):
+    """-var fused yes (fix damping/cundall/asphalt ... integrate disc gravity ...: one walk)
+    gives the separate fixes' run (fix nve/sphere disc, fix gravity, the damping, fix
+    enforce2d) to the bit: every column of PREFIX.rut.dat but the cpu clock, in both 2D
+    scenes, statically and cyclically (the weight holds the sample between passes), and
+    over a restart file (the signs of the damping go on)."""
+    import subprocess
+    import tempfile
+    root = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+    sample = os.path.join(root, "tests", "lammps", "regression", "sample_60x25_s1.data")
+    work = tempfile.mkdtemp(prefix="asphalt-fused-")
+
+    def run(scene, prefix, extra):
+        cmd = [*lmptest.shlex.split(args.lmp), "-in", f"in.{scene}", "-var", "sample", sample, "-var", "every", "50",
+               "-var", "prefix", os.path.join(work, prefix), "-log", "none", "-screen", "none", "-nocite", *extra]
+        r = subprocess.run(cmd, cwd=os.path.join(root, "examples", scene), capture_output=True, text=True, timeout=600)
+        c.true(f"{prefix} runs ({r.stdout[-300:]}{r.stderr[-300:]})", r.returncode == 0)
+        return asphalt_io.read_table(os.path.join(work, prefix + ".rut.dat"), arrays=False)
+
+    for scene, extra in (("confined", ("-var", "time", "0.3")), ("unconfined", ("-var", "time", "0.3")),
+                         ("unconfined", ("-var", "time", "1.5", "-var", "loading", "cyclic", "-var", "mscale", "100"))):
+        tag = f"{scene}{'_cyclic' if 'cyclic' in extra else ''}"
+        a = run(scene, tag + "_apart", (*extra, "-var", "fused", "no"))
+        b = run(scene, tag + "_fused", extra)
+        same = [k for k in a.names if k != "cpu" and a[k] == b[k]]
+        c.true(f"{tag}: fused = apart to the bit, every column but cpu ({len(a['step'])} rows; differ: "
+               f"{sorted(set(a.names) - set(same) - {'cpu'})})", set(same) == set(a.names) - {"cpu"} and len(a["step"]) > 10)
+        c.true(f"{tag}: the run moved the sample (rut up to {max(a['rut_contact']):.3e} m)", max(a["rut_contact"]) > 0)
+    # over a restart file: apart to 0.15 s, then on to 0.3 s fused, against fused throughout
+    run("confined", "parts", ("-var", "time", "0.15", "-var", "restart", "1000", "-var", "fused", "no"))
+    p = run("confined", "parts", ("-var", "time", "0.3", "-var", "resume", "yes"))
+    w = run("confined", "whole", ("-var", "time", "0.3"))
+    # (a restart file reorders the atoms: the outline's means, sums over chords in the atoms'
+    # order, may differ in the last digits, as for any resumed run: tools.run_deck)
+    differ = {k: max(abs(x - y) / max(abs(y), 1e-300) for x, y in zip(p[k], w[k]))
+              for k in w.names if k != "cpu" and p[k] != w[k]}
+    c.true(f"resumed fused from an apart run's restart file: the rows of fused throughout ({len(p['step'])} rows; "
+           f"differ: {differ})", len(p["step"]) == len(w["step"]) and all(v < 1e-8 for v in differ.values())
+           and not {"rut_contact", "wheel_force", "intact", "broken"} & set(differ))
+    if not args.keep:
+        import shutil
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {"fused": fused, "host_builtin_same": host_builtin_same, "alias": lambda a, c: constant_force(a, c, "damping/cundall/asphalt"),
          "host_damping_kept": host_damping_kept, "constant_force": constant_force, "atom_variable_scale": atom_variable_scale,
          "spring": spring, "mpi": mpi}
 

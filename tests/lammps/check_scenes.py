@@ -18,6 +18,9 @@ import lmptest
 ROOT = os.path.abspath(os.path.join(lmptest.HERE, "..", ".."))
 
 
+# the weight in a scene's log: -var fused yes (the default) adds it in the damping fix
+GRAVITY = r"^fix damp all damping/cundall/asphalt \S+ \S+ integrate disc gravity ([0-9][0-9.eE+-]*) 0 -1 0"
+
 def run_deck(args, scene, work, np, sample, prefix, time="0.02", extra=(), defaults=False):
     """The scene's deck; real masses and dt = 1e-6 s unless extra sets mscale, dt, or
     defaults asks for the deck's own: the tests here count steps (rows every 1000,
@@ -213,7 +216,8 @@ def gravity(args, c):
                  extra=("-var", "loading", "cyclic", "-var", "mscale", "10", "-var", "dt", "0", "-var", "every", "200"))
     with open(os.path.join(work, "cyc.log")) as f:
         log = f.read()
-    m = re.search(r"^fix grav all gravity ([0-9][0-9.eE+-]*) vector 0 -1 0", log, re.M)
+    # (the damping fix adds the weight in its walk: -var fused yes, the decks' default)
+    m = re.search(GRAVITY, log, re.M)
     c.true("cyclic: gravity g / mscale on the scaled masses", m is not None and abs(float(m.group(1)) - 0.981) < 1e-9)
     rest = [p for t, p in zip(d["t"], d["plate"]) if 0.3 <= t <= 0.6]
     mean = sum(rest) / max(1, len(rest))
@@ -222,7 +226,7 @@ def gravity(args, c):
     c.true("the wheel carried the pulse", max(d["wheel_force"]) > 0.9 * 700.0)
     run_deck(args, "unconfined", work, 1, sample, "stat", time="0.001")
     with open(os.path.join(work, "stat.log")) as f:
-        m = re.search(r"^fix grav all gravity ([0-9][0-9.eE+-]*) vector 0 -1 0", f.read(), re.M)
+        m = re.search(GRAVITY, f.read(), re.M)
     c.true("static: gravity 9.81 by default (real masses here)", m is not None and abs(float(m.group(1)) - 9.81) < 1e-12)
     run_deck(args, "unconfined", work, 1, sample, "off", time="0.001",
              extra=("-var", "loading", "cyclic", "-var", "gravity", "0", "-var", "mscale", "1000"))

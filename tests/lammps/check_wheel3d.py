@@ -64,6 +64,18 @@ def rolls(args, c):
                      log, re.M) is not None)
     c.true("the end line gives the contact-law version",
            re.search(r"^3D wheel-tracking run done: .*contact law version \d+", log, re.M) is not None)
+    # ... and EN 12697-22's WTS and PRD of the middle station's readings, as
+    # tools/standard_results.py computes them from the run's own table and slab
+    cyc, rut = asphalt_io.middle_readings({k: s[k] for k in ("passes", "mid_passes", "rut_mid")})
+    (_, _), (ylo, yhi), _ = asphalt_io.data_box(slab)
+    wts, prd = asphalt_io.standard_results(cyc, rut, yhi - ylo, asphalt_io.WTS_MIN_READINGS_3D)
+    m = re.search(r"^3D wheel-tracking run done: .*EN 12697-22 WTS (\S+) mm per 1000 cycles PRD (\S+) %", log, re.M)
+    c.true("the end line gives WTS and PRD", m is not None)
+    c.true(f"... a reading or more to give them from ({len(rut)})", len(rut) >= 2)
+    if m:
+        for name, got, want in (("WTS", m.group(1), wts), ("PRD", m.group(2), prd)):
+            c.true(f"... {name} {got} is the readings' {want:.6g}",
+                   got == "n/a" if math.isnan(want) else abs(float(got) - want) <= 1e-5 * abs(want) + 1e-12)
     zmid, A, f = 0.5 * D, 0.5 * TRAVEL, CPM / 60.0
     n = len(s["step"])
     c.true(f"rows written ({n})", n >= 20)
@@ -204,6 +216,37 @@ def vtp_arrays(path):
     return pts, cells, conn, offs
 
 
+def legacy_mesh(path):
+    """Points, triangles and integer cell scalars of a legacy ASCII VTK POLYDATA file
+    (tools/dump2vtk.py --ovito), read by the format's own rules: a header of four lines,
+    POINTS n, POLYGONS n size, CELL_DATA n, SCALARS name int 1 + LOOKUP_TABLE."""
+    words = open(path).read().split("\n")
+    assert words[0].startswith("# vtk DataFile Version") and words[2] == "ASCII" and words[3] == "DATASET POLYDATA"
+    tok = " ".join(words[4:]).split()
+    k = 0
+    assert tok[k] == "POINTS"
+    n = int(tok[k + 1])
+    k += 3
+    pts = [[float(v) for v in tok[k + 3 * i:k + 3 * i + 3]] for i in range(n)]
+    k += 3 * n
+    assert tok[k] == "POLYGONS"
+    nt, size = int(tok[k + 1]), int(tok[k + 2])
+    k += 3
+    tris = []
+    for _ in range(nt):
+        assert tok[k] == "3"
+        tris.append(tuple(int(v) for v in tok[k + 1:k + 4]))
+        k += 4
+    assert size == 4 * nt and tok[k] == "CELL_DATA" and int(tok[k + 1]) == nt
+    k += 2
+    cells = {}
+    while k < len(tok):
+        assert tok[k] == "SCALARS" and tok[k + 2] == "int" and tok[k + 4] == "LOOKUP_TABLE"
+        cells[tok[k + 1]] = [int(v) for v in tok[k + 6:k + 6 + nt]]
+        k += 6 + nt
+    return pts, tris, cells
+
+
 def viewers(args, c):
     """tools/dump2vtk.py on a 3D run: the spheres in 3D, the wheel as a cylinder of radius
     R about its axis at the rig file's height and z, its stripes turned by the wheel's angle,
@@ -212,8 +255,8 @@ def viewers(args, c):
     slab = make_slab(args, work)
     run_demo(args, work, 1, slab, "v", extra=("-var", "dump", "500"))
     prefix = os.path.join(work, "v")
-    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "dump2vtk.py"), prefix], capture_output=True,
-                       text=True)
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "dump2vtk.py"), prefix, "--ovito"],
+                       capture_output=True, text=True)
     c.true(f"dump2vtk.py exits 0 ({r.stdout.strip()[-200:]}{r.stderr.strip()[-300:]})", r.returncode == 0)
     rig = asphalt_io.read_rig(prefix + ".rig3d.dat", three=True)
     frames = sorted(rig)
@@ -241,6 +284,15 @@ def viewers(args, c):
         # at the bottom at the start, is at -ang from the bottom)
         c.true(f"step {step}: the first facet at the wheel's angle",
                abs((turns[-1] + ang % (2 * math.pi) + math.pi) % (2 * math.pi) - math.pi) < 1e-6)
+        # --ovito: the same surfaces as a legacy VTK triangle mesh, each polygon as a fan of
+        # triangles that carries its surface and stripe
+        lpts, tris, lcells = legacy_mesh(os.path.join(prefix + "_vtk", f"rig_{step:010d}.vtk"))
+        c.true(f"step {step}: the OVITO mesh has the rig's points", lpts == pts)
+        want = [(conn[starts[k]], conn[j], conn[j + 1], k) for k in range(len(offs)) for j in range(starts[k] + 1, offs[k] - 1)]
+        c.true(f"step {step}: the OVITO mesh's {len(tris)} triangles are the polygons' fans",
+               tris == [w[:3] for w in want])
+        c.true(f"step {step}: the OVITO mesh's cell scalars are the polygons'",
+               all(lcells[n] == [int(cells[n][w[3]]) for w in want] for n in ("surface", "stripe")))
     _, parts = vtp_piece(os.path.join(prefix + "_vtk", f"particles_{frames[-1]:010d}.vtp"))
     c.true(f"the spheres are in 3D ({len(parts)} points spread in z)",
            max(p[2] for p in parts) - min(p[2] for p in parts) > 0.5 * D)
@@ -343,7 +395,65 @@ def free(args, c):
         shutil.rmtree(work, ignore_errors=True)
 
 
-CASES = {"rolls": rolls, "unconfined": unconfined, "viewers": viewers, "resume": resume, "free": free, "gauges": gauges}
+def restart_omega(args, work, prefix):
+    """The spheres' angular velocities in a run's last restart file (read_restart and
+    write_dump: lmp's -restart2dump reads the file before this project's styles are
+    registered)."""
+    last = asphalt_io.restart_files(os.path.join(work, prefix))[-1]
+    out = os.path.join(work, prefix + ".omega.dump")
+    deck = os.path.join(work, prefix + ".omega.in")
+    with open(deck, "w") as f:
+        f.write(f"read_restart {last}\nwrite_dump all custom {out} id omegax omegay omegaz\n")
+    r = subprocess.run([*lmptest.shlex.split(args.lmp), "-in", deck, "-log", "none", "-screen", "none", "-nocite"],
+                       cwd=work, capture_output=True, text=True, timeout=300)
+    if r.returncode != 0:
+        raise SystemExit(f"FAILED: {deck}: {r.stdout[-1000:]}{r.stderr[-1000:]}")
+    _, _, cols, rows = asphalt_io.last_frame(out)
+    return rows[:, cols.index("omegax"):cols.index("omegaz") + 1]
+
+
+def locked(args, c):
+    """-var rotate no (fix nve): the spheres do not rotate, the bound on what a rolling
+    resistance could change (docs/sample-generation.md); the default lets them rotate."""
+    import numpy as np
+    work = tempfile.mkdtemp(prefix="asphalt-wheel3d-locked-")
+    slab = make_slab(args, work)
+    free_, _ = run_demo(args, work, 1, slab, "turning", time="0.03", extra=("-var", "restart", "500"))
+    lock, _ = run_demo(args, work, 1, slab, "locked", time="0.03", extra=("-var", "restart", "500", "-var", "rotate", "no"))
+    with open(os.path.join(work, "locked.manifest.json")) as f:
+        c.true("the manifest records rotate no", json.load(f)["numerics"].get("rotate") == "no")
+    w_free, w_lock = restart_omega(args, work, "turning"), restart_omega(args, work, "locked")
+    c.true(f"by default the spheres rotate (largest |omega| {np.abs(w_free).max():.3g} rad/s)",
+           np.abs(w_free).max() > 1e-3)
+    c.true(f"rotate no: no sphere rotates (largest |omega| {np.abs(w_lock).max():.3g})", np.abs(w_lock).max() == 0.0)
+    c.true(f"both runs loaded the slab ({free_['rut_contact'][-1]:.3e}, {lock['rut_contact'][-1]:.3e} m)",
+           free_["rut_contact"][-1] > 0 and lock["rut_contact"][-1] > 0)
+    c.true("... and differ", free_["rut_contact"][-1] != lock["rut_contact"][-1])
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def fused(args, c):
+    """-var fused yes (the damping fix integrates and weighs the spheres in one walk) is the
+    separate fixes' run (fix nve/sphere, fix gravity, the damping) to the bit, confined and
+    unconfined: every column of PREFIX.rut3d.dat but the cpu clock."""
+    work = tempfile.mkdtemp(prefix="asphalt-wheel3d-fused-")
+    slab = make_slab(args, work)
+    for scene in ("confined_3d", "unconfined_3d"):
+        a, _ = run_demo(args, work, 1, slab, f"{scene}_apart", scene=scene, time="0.05",
+                        extra=("-var", "fused", "no"))
+        b, log = run_demo(args, work, 1, slab, f"{scene}_fused", scene=scene, time="0.05")
+        differ = sorted(k for k in a.names if k != "cpu" and a[k] != b[k])
+        c.true(f"{scene}: fused = apart to the bit ({len(a['step'])} rows; differ: {differ})",
+               not differ and len(a["step"]) > 10)
+        c.true(f"{scene}: the fused run has no fix nve/sphere or gravity of its own",
+               re.search(r"^fix +integ ", log, re.M) is None and "integrate sphere gravity" in log)
+    if not args.keep:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+CASES = {"fused": fused, "rolls": rolls, "unconfined": unconfined, "viewers": viewers, "resume": resume, "free": free, "gauges": gauges,
+         "locked": locked}
 
 if __name__ == "__main__":
     args = lmptest.parse_args()

@@ -21,7 +21,7 @@ for r in unconfined_60x25_s1_cyclic unconfined_60x25_s1_static confined_60x25_s1
   check "cyclic/$r finished" "grep -q 'wheel-tracking run done' '$OUT/cyclic/$r.log'"
 done
 check "the cyclic run has haversine passes and gravity" \
-  "grep -q 'cyclic (haversine pulses)' '$OUT/cyclic/unconfined_60x25_s1_cyclic.log' && grep -q '^fix grav all gravity 0' '$OUT/cyclic/unconfined_60x25_s1_cyclic.log'"
+  "grep -q 'cyclic (haversine pulses)' '$OUT/cyclic/unconfined_60x25_s1_cyclic.log' && grep -Eq '^fix damp all damping/cundall/asphalt .* integrate disc gravity 0' '$OUT/cyclic/unconfined_60x25_s1_cyclic.log'"
 check "the study's tables" "[ -s '$OUT/study.json' ] && [ -s '$OUT/runs.md' ] && [ -s '$OUT/cyclic/study.json' ]"
 check "the cyclic comparison table" "grep -q 'Cyclic against static loading' '$OUT/cyclic/runs.md'"
 "$ROOT/tools/reproduce_study.sh" --quick --loading both --lmp "$LMP" --out "$OUT" > "$OUT/second.txt" 2>&1

@@ -2,8 +2,9 @@
 going down) after its third restart file goes on from the latest one when the same command
 is given again, and ends with the uninterrupted run's record (every column but the cpu
 clock, to 1e-8: a sum over the outline's chords follows the atoms' order); PREFIX.wall counts the killed part up to its last restart
-file; a finished run is not run again; only the last restart file is kept; bad options
-are refused."""
+file; a finished run is not run again, but a later -var time extends it (to the record of
+a run made to that time at once; refused with another load); stop_rut stops a run only
+from stop_after on; only the last restart file is kept; bad options are refused."""
 
 import argparse
 import glob
@@ -92,6 +93,44 @@ check("a finished run is not run again", rc == 0 and os.path.getmtime(cut + ".lo
 
 r = subprocess.run(cmd("cut"), capture_output=True, text=True)
 check(f"and says so ({r.stderr.strip()[-160:]})", "finished already" in r.stderr)
+
+# a later -var time extends a finished run from its last restart file, to the record of
+# a run made to that time at once; with other physics it is refused
+def cmd_to(prefix, t, *extra):
+    c = cmd(prefix, *extra)
+    c[c.index("time") + 1] = t
+    return c
+
+
+long_ = subprocess.run(cmd_to("long", "16"), capture_output=True, text=True)
+ext = subprocess.run(cmd_to("cut", "16"), capture_output=True, text=True)
+check(f"a later -var time extends the finished run ({ext.stdout.strip()[-200:]} {ext.stderr.strip()[-200:]})",
+      ext.returncode == 0 and "going on from" in ext.stdout and asphalt_io.run_done(cut))
+a = asphalt_io.read_table(os.path.join(work, "long") + ".rut.dat")
+b = asphalt_io.read_table(cut + ".rut.dat")
+differ = {k: float(np.max(np.abs(a[k] - b[k]) / np.maximum(np.abs(a[k]), 1e-300)))
+          for k in a if k != "cpu" and len(a[k]) == len(b[k]) and not np.array_equal(a[k], b[k])}
+check(f"the extended record is that of a run to 16 s at once ({len(b['step'])} rows, {len(a['step'])}; "
+      f"differ {differ})", np.array_equal(a["step"], b["step"]) and all(v < 1e-8 for v in differ.values()))
+seg = json.load(open(cut + ".segments.json"))
+check(f"three parts, the last a resumed one ({len(seg)})", len(seg) == 3 and seg[2]["resumed"])
+r = subprocess.run(cmd_to("cut", "16"), capture_output=True, text=True)
+check(f"extended once: the same command again does nothing ({r.stderr.strip()[-120:]})",
+      r.returncode == 0 and "finished already" in r.stderr)
+r = subprocess.run(cmd_to("cut", "20", "-var", "load", "900"), capture_output=True, text=True)
+check(f"an extension with another load is refused ({r.stderr.strip()[-200:]})",
+      r.returncode == 1 and "made with load = 700" in r.stderr and "Traceback" not in r.stderr)
+# stop_rut acts from stop_after on: a run stopped there is finished for any later time
+r = subprocess.run(cmd_to("stop", "12", "-var", "stop_rut", "1e-5", "-var", "stop_after", "3"),
+                   capture_output=True, text=True)
+d = asphalt_io.read_table(os.path.join(work, "stop") + ".rut.dat")
+first = d["t"][np.argmax(d["rut_contact"] > 1e-5)]
+check(f"stop_rut does not stop the run before stop_after (past 1e-5 m at {first:.3g} s, ended at "
+      f"{d['t'][-1]:.3g} s)", r.returncode == 0 and first < 2.5 and 3 <= d["t"][-1] < 3.3)
+r = subprocess.run(cmd_to("stop", "16", "-var", "stop_rut", "1e-5", "-var", "stop_after", "3"),
+                   capture_output=True, text=True)
+check(f"... and is not extended: it stopped at its stop_rut ({r.stderr.strip()[-120:]})",
+      r.returncode == 0 and "finished already" in r.stderr)
 
 # a relative --prefix is taken from the caller's folder (lmp runs in examples/SCENE)
 rel = subprocess.run([sys.executable, TOOL, "--lmp", lmp, "--scene", "unconfined", "--sample", SAMPLE, "--prefix",

@@ -101,8 +101,42 @@ check(f"an unknown parameter is refused ({r.stderr.strip()[:120]})",
 # the plate's friction: a deck variable, the level times the parameter file's wall mu
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(HERE)), "tools"))
 import sensitivity  # noqa: E402
-sample, v = sensitivity.command(argparse.Namespace(study=study, width="203"), {"time": 600.0, "mscale": 1e4, "load": 556.0},
+sample, v = sensitivity.command(argparse.Namespace(study=study, width="203"),
+                                {"time": 600.0, "mscale": 1e4, "load": 556.0, "until": 0.0},
                                 "confined", 1, "plate_friction", 0.8, "p", None)
 check(f"plate_friction 0.8: -var plate_mu 0.8 x the wall laws' 0.2, the parameter file untouched ({v})",
       abs(float(v["plate_mu"]) - 0.16) < 1e-12 and "params" not in v and v["load"] == 556.0)
+# --extremes: the most influential parameter (here the only one) at the ends of its
+# plausible range, paired as the +-20 % levels
+for seed in (1, 2, 3):
+    run(os.path.join(out, f"unconfined_203_s{seed}_strength_0.5"), t20=base_t[seed] * 0.5)
+    run(os.path.join(out, f"unconfined_203_s{seed}_strength_2"), t20=None)
+    run(os.path.join(out, f"confined_203_s{seed}_strength_0.5"), rut_end=base_r[seed] * 1.5)
+    run(os.path.join(out, f"confined_203_s{seed}_strength_2"), rut_end=base_r[seed] * 0.7)
+r = subprocess.run([sys.executable, TOOL, *args, "--post-only", "--extremes", "--top", "1"], capture_output=True,
+                   text=True)
+ex = json.load(open(os.path.join(out, "sensitivity.json"))).get("extremes", {})
+erow = {(x["scene"], x["level"]): x for x in ex.get("rows", [])}
+check(f"--extremes: the top parameter at its plausible range's ends, 0.5 and 2 ({r.stdout.strip()[-300:]})",
+      r.returncode == 0 and ex.get("params") == ["strength"] and ex["ranges"]["strength"] == [0.5, 2.0])
+check(f"... its effects paired: -50 % on the time to 20 mm (a lower bound at 2: not reached), +50 % and -30 % on the rut ({erow})",
+      abs(erow[("unconfined", 0.5)]["rel"] + 50.0) < 1e-9 and abs(erow[("confined", 0.5)]["rel"] - 50.0) < 1e-9
+      and abs(erow[("confined", 2.0)]["rel"] + 30.0) < 1e-9 and erow[("unconfined", 2.0)]["censored"] == ">")
+check("... in its own table", "end of its plausible range" in open(os.path.join(out, "extremes.md")).read())
+import sensitivity as sens_mod  # noqa: E402
+ranked, _ = sens_mod.influence([{"param": "a", "rel": 5.0}, {"param": "b", "rel": -30.0}, {"param": "c"}],
+                               ["a", "b", "c"])
+check(f"influence: by the largest |effect|, a parameter without one left out ({ranked})", ranked == ["b", "a"])
+
+# the unconfined runs as the study's (settings.txt until=): on past its time to 20 mm
+st = {"time": 600.0, "mscale": 1e4, "load": 556.0, "until": 1800.0}
+_, v = sensitivity.command(argparse.Namespace(study=study, width="203"), st, "unconfined", 1, "load", 1.2, "p", None)
+check(f"unconfined with until: -var time 1800 -var stop_after 600 -var stop_rut 0.02 ({v})",
+      v["time"] == 1800.0 and v["stop_after"] == 600.0 and v["stop_rut"] == "0.02" and abs(v["load"] - 667.2) < 1e-9)
+_, v = sensitivity.command(argparse.Namespace(study=study, width="203"), dict(st, until=0.0), "unconfined", 1, "load",
+                           1.2, "p", None)
+check(f"a study from before --until: to 600 s or 20 mm ({v})", v["time"] == 600.0 and "stop_after" not in v)
+_, v = sensitivity.command(argparse.Namespace(study=study, width="203"), st, "confined", 1, "load", 1.2, "p", None)
+check(f"confined: to 600 s, no stopping rule ({v})", v["time"] == 600.0 and "stop_rut" not in v)
+check("settings without until= read as 0", sensitivity.settings_of(study)["until"] == 0.0)
 sys.exit(check.finish())

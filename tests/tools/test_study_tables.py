@@ -219,7 +219,8 @@ for width in S:
                    "broken": np.round(1e4 * y), "bulge_left": 0.5 * bul + 0.002, "bulge_right": 0.5 * bul - 0.002,
                    "bulge_mean_left": 0.25 * bul, "bulge_mean_right": 0.25 * bul, "aa_touching": 80 - seed * tt / 100,
                    "touching": 300 + tt, "mean_dve": 0.01 * tt / 300, "mean_dep": 0.1 * tt / 300}, wall_s=900)
-        want5[(width, seed)] = (float(tt[-1]), s, kk)
+        # (the time to 20 mm: the crossing between the two rows around it)
+        want5[(width, seed)] = (float(np.interp(0.02, y, tt)), s, kk, float(tt[-1]))
 
 
 # the dumps of confined_203_s1_static: 6 bonds at the start; at step 30000 (300 s of
@@ -303,7 +304,7 @@ check("WTS scene mean", q["n"] == 5 and close(q["mean"], np.mean([1e3 * r / 600 
 check("PRD in the scene statistics", sc["confined_254_static"]["quantities"]["prd_percent"]["n"] == 3)
 # unconfined: the flow number in passes, the outline's, their ratios
 fn_t = exact_inflection(A, B, C, D)
-for (width, seed), (t20, s, kk) in sorted(want5.items()):
+for (width, seed), (_, s, kk, t20) in sorted(want5.items()):
     u = runs[f"unconfined_{width}_s{seed}_static"]
     # y = A (t/s)^B + C (exp(D t/s) - 1) with t = TP x passes: a Francken curve in passes
     want_p = exact_inflection(A * (TP / s) ** B, B, C, D * TP / s)
@@ -403,4 +404,37 @@ r = subprocess.run([sys.executable, os.path.join(TOOLS, "study_tables.py"), temp
                    capture_output=True, text=True)
 check(f"an empty folder is an error that says so ({r.stderr.strip()[:80]})",
       r.returncode != 0 and "no runs" in r.stderr)
+# the study's rule for unconfined runs (reproduce_study.sh --until): on past 600 s to
+# 20 mm, and past 20 mm to 600 s.  The end quantities are read at 600 s, the time to
+# 20 mm at the crossing, the flow numbers on the record up to 20 mm.
+ext = tempfile.mkdtemp(prefix="asphalt-study-until-")
+for seed, s in ((1, 3.3), (2, 1.5)):     # seed 1: 20 mm at about 755 s; seed 2: at about 345 s
+    tt = np.linspace(0.5, 1000.0, 2000)
+    y = fn.francken(tt / s, A, B, C, D)
+    y = np.where(y > 0.03, 0.03, y)     # (past 20 mm the curve is held: it must not be read)
+    last = (np.nonzero(y < 0.02)[0][-1] + 2) if seed == 1 else np.nonzero(tt <= 600.0)[0][-1] + 1
+    tt, y = tt[:last], y[:last]
+    write_run(ext, f"unconfined_203_s{seed}_static", tt,
+              {"rut_contact": y, "lateral_left": 0.5 * y, "lateral_right": 0.5 * y, "broken": np.round(1e4 * y)},
+              wall_s=100)
+r = subprocess.run([sys.executable, os.path.join(TOOLS, "study_tables.py"), ext], capture_output=True, text=True)
+check(f"past 600 s and past 20 mm: runs without error ({r.stderr[-300:]})", r.returncode == 0)
+er = {x["name"]: x for x in json.load(open(os.path.join(ext, "study.json")))["runs"]}
+for seed, s in ((1, 3.3), (2, 1.5)):
+    u = er[f"unconfined_203_s{seed}_static"]
+    tt = np.linspace(0.5, 1000.0, 2000)
+    y = fn.francken(tt / s, A, B, C, D)
+    t20 = float(np.interp(0.02, np.minimum(y, 0.03), tt))
+    r600 = 1e3 * min(float(np.interp(600.0, tt, y)), 30e-3)
+    check(f"s{seed}: the end is 600 s ({u['t_end']:.4g}; run to {u['t_run']:.4g})",
+          abs(u["t_end"] - 600.0) < 0.5 and (u["t_run"] > 700 if seed == 1 else u["t_run"] < 600.5))
+    check(f"s{seed}: the rut depth at 600 s {r600:.4f} mm ({u['rut_mm_at_600']:.4f})",
+          abs(u["rut_mm_at_600"] - r600) < 2e-3 * r600 and abs(u["rut_mm"] - u["rut_mm_at_600"]) < 0.05 * r600)
+    check(f"s{seed}: the time to 20 mm at the crossing, {t20:.2f} s ({u['t_20mm']})",
+          u["t_20mm"] is not None and abs(u["t_20mm"] - t20) < 1e-6 * t20)
+    got = u["fn_vertical"]["francken"]
+    check(f"s{seed}: the flow number from the record up to 20 mm, {fn_true * s:.1f} s ({got})",
+          got is not None and abs(got - fn_true * s) < 0.02 * fn_true * s)
+    check(f"s{seed}: bonds broken read at 600 s ({u['broken']})",
+          abs(u["broken"] - round(1e4 * r600 / 1e3)) <= 1)
 check.finish()
