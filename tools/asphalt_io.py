@@ -448,7 +448,7 @@ def extension(prefix, variables):
     t_end, rut_end = d["t"][-1], d["rut_contact"][-1]
     want = float(variables["time"])
     stop_rut, stop_after = float(variables.get("stop_rut", 0)), float(variables.get("stop_after", 0))
-    if stop_rut > 0 and rut_end > stop_rut and t_end >= stop_after:
+    if stop_rut > 0 and rut_end >= stop_rut and t_end >= stop_after:
         return None
     # (a finished run's last row is within one output interval of its -var time)
     step = d["t"][-1] - d["t"][-2] if len(d["t"]) > 1 else 0.0
@@ -507,7 +507,7 @@ def run_deck(lmp, scene, sample, prefix, variables, restart=200000, keep_restart
         if not restarts:
             raise InputError(f"{prefix}: the run is finished and {why}, but it has no restart file to go on "
                              f"from: run it again under another prefix")
-        _same_settings(prefix, variables)
+        _same_settings(prefix, variables, scene, root)
         print(f"run_deck: {os.path.basename(prefix)}: {why}: going on from {os.path.basename(restarts[-1])}",
               flush=True)
     seg_path = prefix + ".segments.json"
@@ -547,9 +547,25 @@ def run_deck(lmp, scene, sample, prefix, variables, restart=200000, keep_restart
     return rc
 
 
-def _same_settings(prefix, variables):
-    """Refuse to extend a run with other physics: the load, the density scaling and the
-    parameter file of the request against the run's manifest (PREFIX.manifest.json)."""
+def deck_defaults(scene, root=None):
+    """{name: value} of the `variable NAME index VALUE` lines of a scene's shared deck
+    (examples/common/wheel_tracking.in, or wheel_tracking_3d.in for the 3D scenes)."""
+    import re
+    root = root or os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    name = "wheel_tracking_3d.in" if scene.endswith("_3d") else "wheel_tracking.in"
+    out = {}
+    with open(os.path.join(root, "examples", "common", name)) as f:
+        for line in f:
+            m = re.match(r"^variable\s+(\w+)\s+index\s+(\S+)", line)
+            if m:
+                out[m.group(1)] = m.group(2)
+    return out
+
+
+def _same_settings(prefix, variables, scene, root=None):
+    """Refuse to extend a run with other physics: the request's load, density scaling,
+    loading, damping, gravity, plate friction (the deck's default where the request
+    names none) and parameter file against the run's manifest (PREFIX.manifest.json)."""
     import json
     try:
         with open(prefix + ".manifest.json") as f:
@@ -558,14 +574,30 @@ def _same_settings(prefix, variables):
         raise InputError(f"{prefix}: no readable manifest ({prefix}.manifest.json) to check the settings of an "
                          f"extension against")
     num = m.get("numerics", {})
-    for key in ("load", "mscale"):
-        if key in variables and key in num and not math.isclose(float(variables[key]), float(num[key]),
-                                                                   rel_tol=1e-12):
-            raise InputError(f"{prefix}: the run was made with {key} = {num[key]}, the request has {variables[key]}: "
-                             f"an extension goes on with the same settings (use another prefix)")
+    default = deck_defaults(scene, root)
+    for key in ("load", "mscale", "loading", "alpha", "gravity", "plate_mu", "pressure"):
+        want = variables.get(key, default.get(key))
+        if want is None or key not in num:
+            continue
+        try:
+            same = math.isclose(float(want), float(num[key]), rel_tol=1e-12)
+        except (TypeError, ValueError):
+            same = str(want) == str(num[key])
+        if not same:
+            given = "the request has" if key in variables else "the deck's default (not given) is"
+            raise InputError(f"{prefix}: the run was made with {key} = {num[key]}, {given} {want}: an extension goes "
+                             f"on with the same settings (give -var {key} {num[key]}, or use another prefix)")
     if "params" in variables:
         from write_manifest import sha256
-        if sha256(variables["params"]) != m.get("parameter_file", {}).get("sha256"):
+        path = variables["params"]
+        if not os.path.isabs(path):    # (the deck reads it from examples/SCENE)
+            path = os.path.join(root or os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "examples",
+                                scene, path)
+        try:
+            digest = sha256(path)
+        except OSError as e:
+            raise InputError(f"-var params {variables['params']}: cannot read it ({e.strerror})")
+        if digest != m.get("parameter_file", {}).get("sha256"):
             raise InputError(f"{prefix}: the run was made with another parameter file than {variables['params']}: "
                              f"an extension goes on with the same settings (use another prefix)")
 

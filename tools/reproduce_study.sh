@@ -99,7 +99,7 @@ sfile=$OUT/settings.txt
 [ $ANCHOR = 1 ] && { mkdir -p "$OUT/anchor"; sfile=$OUT/anchor/settings.txt; }
 # (a folder from before --until: its unconfined runs are extended to the rule)
 if [ -f "$sfile" ] && [ "$(cat "$sfile") until=$UNTIL" = "$settings" ] && [ $ANCHOR = 0 ]; then
-  echo "reproduce_study.sh: $OUT was made before --until: its unconfined runs go on to 20 mm (up to $UNTIL s)"
+  [ "$UNTIL" = 0 ] || echo "reproduce_study.sh: $OUT was made before --until: its unconfined runs go on to 20 mm (up to $UNTIL s)"
 elif [ -f "$sfile" ] && [ "$(cat "$sfile")" != "$settings" ] && [ $POST = 0 ]; then
   echo "reproduce_study.sh: $OUT holds runs made with $(cat "$sfile"), not $settings: use another --out" >&2
   exit 2
@@ -134,7 +134,7 @@ if [ $POST = 0 ]; then
     cmd+=" --sample $OUT/sample_${name}_s${seed}.data --prefix $p -var time $t -var mscale $ms -var load $LOAD"
     cmd+=" -var loading $loading $*"
     # (a finished run is kept, unless a later -var time extends it: run_deck.py --status)
-    [ "$($cmd --status)" = finished ] && return 0
+    case "$($cmd --status)" in finished*) return 0 ;; esac
     echo "$cmd" >> "$jobs_file"
   }
   if [ $ANCHOR = 1 ]; then

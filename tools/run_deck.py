@@ -68,7 +68,11 @@ def main(argv=None):
     if a.status:
         if asphalt_io.run_done(prefix):
             why = asphalt_io.extension(prefix, dict(a.var))
-            print("finished" if why is None else f"extend: {why}")
+            if why is not None and not asphalt_io.restart_files(prefix):
+                why, note = None, " (not extended: no restart file)"
+            else:
+                note = ""
+            print(f"finished{note}" if why is None else f"extend: {why}")
         else:
             print("resume" if asphalt_io.restart_files(prefix) and os.path.exists(prefix + ".log") else "start")
         return 0

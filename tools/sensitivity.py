@@ -206,14 +206,20 @@ def main(argv=None):
                 for seed in seeds:
                     prefix = os.path.join(out, f"{s}_{a.width}_s{seed}_{x}_{lv:g}")
                     runs[(x, lv, s, seed)] = prefix
-                    if not asphalt_io.run_done(prefix):
-                        todo.append((command(a, st, s, seed, x, lv, prefix, pfile), s, prefix))
+                    job = command(a, st, s, seed, x, lv, prefix, pfile)
+                    # (a finished run made before the study's --until is extended to it)
+                    if not asphalt_io.run_done(prefix) or asphalt_io.extension(prefix, job[1]) is not None:
+                        todo.append((job, s, prefix))
         return todo
 
     def run_all(todo):
         def one(job):
             (sample, v), scene, prefix = job
-            rc = asphalt_io.run_deck(a.lmp, scene, sample, prefix, v, root=ROOT)
+            try:
+                rc = asphalt_io.run_deck(a.lmp, scene, sample, prefix, v, root=ROOT)
+            except asphalt_io.InputError as e:    # (one run's refusal does not stop the others)
+                print(f"sensitivity: {os.path.basename(prefix)} not run: {e}", flush=True)
+                return
             if rc != 0:
                 print(f"sensitivity: {os.path.basename(prefix)} failed (exit {rc}; {prefix}.log)", flush=True)
             else:

@@ -186,8 +186,10 @@ def cost(r):
 
 
 def until(d, t_cut):
-    """The rows of a table up to t_cut (all of them when it ends before)."""
-    keep = d["t"] <= t_cut + 1e-9 * max(1.0, t_cut)
+    """The rows of a table up to t_cut and the first row at or past it (so that t_cut can
+    be interpolated); all of them when it ends before."""
+    past = np.flatnonzero(d["t"] >= t_cut - 1e-9 * max(1.0, t_cut))
+    keep = slice(0, int(past[0]) + 1) if len(past) else slice(None)
     return asphalt_io.Table(d.path, d.names, [d[n][keep] for n in d.names])
 
 
@@ -218,7 +220,8 @@ def run_record(prefix, stop_rut, height=0.05, t_ref=600.0):
            "rut_mm": 1e3 * float(rut[-1]), "intact": int(d["intact"][-1]), "broken": int(d["broken"][-1]),
            "damaged_ve": int(d["damaged_ve"][-1]), "damaged_ep": int(d["damaged_ep"][-1]),
            "disks_lost": int(d["disks"][0] - d["disks"][-1]),
-           "stopped_at_rut": bool(stop_rut and scene == "unconfined" and rut[-1] >= stop_rut)}
+           "stopped_at_rut": bool(stop_rut and scene == "unconfined" and rut[-1] >= stop_rut
+                                  and float(full["t"][-1]) < t_ref - 1e-6)}
     # (stopped_at_rut: the run ended at 20 mm before t_ref, by the older rule)
     for tt in (50.0, 100.0, 200.0, 300.0, 600.0):
         if t[-1] >= tt - 1e-6:

@@ -247,6 +247,9 @@ void FixDampingCundallAsphalt::setup(int vflag)
 
 void FixDampingCundallAsphalt::min_setup(int vflag)
 {
+  // (LAMMPS calls every fix's min_setup; with integrate the fix sits out a minimization,
+  // and keeps the signs of the last step for the next run)
+  if (integrate) return;
   post_force(vflag);
 }
 

@@ -430,6 +430,10 @@ for seed, s in ((1, 3.3), (2, 1.5)):
           abs(u["t_end"] - 600.0) < 0.5 and (u["t_run"] > 700 if seed == 1 else u["t_run"] < 600.5))
     check(f"s{seed}: the rut depth at 600 s {r600:.4f} mm ({u['rut_mm_at_600']:.4f})",
           abs(u["rut_mm_at_600"] - r600) < 2e-3 * r600 and abs(u["rut_mm"] - u["rut_mm_at_600"]) < 0.05 * r600)
+    if seed == 1:    # (its record passes 600 s: the row past it is kept, 600 s is interpolated)
+        check(f"s1: the rut at 600 s read between the rows around it ({u.get('rut_mm_600')}, t_end {u['t_end']})",
+              u.get("rut_mm_600") is not None and abs(u["rut_mm_600"] - r600) < 1e-6 * r600 and u["t_end"] >= 600.0
+              and not u["stopped_at_rut"])
     check(f"s{seed}: the time to 20 mm at the crossing, {t20:.2f} s ({u['t_20mm']})",
           u["t_20mm"] is not None and abs(u["t_20mm"] - t20) < 1e-6 * t20)
     got = u["fn_vertical"]["francken"]
